@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(csph VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CSPH_RENDER "Build the off-screen VTK/OSMesa renderer" ON)
+option(CSPH_TESTS "Build the Catch2 test suite" ON)
+option(CSPH_LONG_TESTS "Enable the long physics tests (ctest -L long)" OFF)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unknown-pragmas)
+if(CSPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- the solver: no VTK, no CLI ------------------------------------------------------------
+file(GLOB_RECURSE CSPH_SOLVER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER CSPH_SOLVER_SOURCES EXCLUDE REGEX "src/app/")
+add_library(csph_solver STATIC ${CSPH_SOLVER_SOURCES})
+target_include_directories(csph_solver PUBLIC src)
+target_link_libraries(csph_solver PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+
+# --- the renderer (VTK 9.1 off-screen through OSMesa) -----------------------------------
+if(CSPH_RENDER)
+  add_subdirectory(render)
+endif()
+
+# --- the executable ---------------------------------------------------------------------
+add_executable(csph src/app/main.cpp src/app/bench.cpp)
+target_link_libraries(csph PRIVATE csph_solver CLI11::CLI11)
+if(CSPH_RENDER)
+  target_link_libraries(csph PRIVATE csph_render)
+  target_compile_definitions(csph PRIVATE CSPH_HAVE_RENDER=1)
+endif()
+
+if(CSPH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

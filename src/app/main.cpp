@@ -1,0 +1,98 @@
+// csph: the command line. Subcommands: run, bench, and (with the renderer) render, compare, plot.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "io/files.h"
+#include "run/driver.h"
+#include "scene/json_reader.h"
+#include "scene/scene.h"
+
+#ifdef CSPH_HAVE_RENDER
+#include "render/commands.h"
+#include "render/frame_sink.h"
+#endif
+
+int bench_main(const std::string& scene_path, const std::vector<std::string>& sets, long steps,
+               const std::vector<int>& threads);
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "csph — solid-mechanics SPH for impact and penetration between deformable bodies, with the\n"
+      "contact algorithm of Seo, Min & Lee (Int. J. Impact Eng. 35, 2008). Renders off-screen."};
+  app.require_subcommand(1);
+
+  // --- run ---
+  std::string scene_path, out_dir;
+  std::vector<std::string> sets;
+  bool quiet = false, overwrite = false, no_render = false;
+  auto* run = app.add_subcommand("run", "Run a scene and write its outputs to --out DIR");
+  run->add_option("scene", scene_path, "Scene file (JSON; keys in docs/scene.md)")->required();
+  run->add_option("--out,-o", out_dir, "Output directory (must be empty unless --overwrite)")->required();
+  run->add_option("--set", sets,
+                  "Override a scene value: KEY=VALUE, KEY a dotted path (bodies.0.velocity),\n"
+                  "VALUE JSON (--set resolution.h=2e-4, --set 'contact.method=\"rsph\"'). Repeatable.");
+  run->add_flag("--quiet,-q", quiet, "No progress line");
+  run->add_flag("--overwrite", overwrite, "Replace the outputs of an earlier run in DIR");
+  run->add_flag("--no-render", no_render, "Write no PNG frames, whatever output.render says");
+
+  // --- bench ---
+  long bench_steps = 200;
+  std::vector<int> bench_threads{1, 2};
+  std::string bench_scene = "configs/rod_impact.json";
+  std::vector<std::string> bench_sets;
+  auto* bench = app.add_subcommand(
+      "bench", "Measure particle-steps per second and peak memory of a scene (no output files)");
+  bench->add_option("scene", bench_scene, "Scene file (default configs/rod_impact.json)");
+  bench->add_option("--steps", bench_steps, "Steps to time (after 10 warm-up steps)");
+  bench->add_option("--threads", bench_threads, "Thread counts to measure (default 1 2)");
+  bench->add_option("--set", bench_sets, "Override a scene value, as for run");
+
+#ifdef CSPH_HAVE_RENDER
+  csph::render::add_commands(app);
+#endif
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*run) {
+      const csph::SceneDesc scene = csph::load_scene(scene_path, sets);
+      csph::prepare_output_dir(out_dir, overwrite);
+      csph::RunOptions opt;
+      opt.out_dir = out_dir;
+      opt.quiet = quiet;
+      opt.overwrite = overwrite;
+#ifdef CSPH_HAVE_RENDER
+      std::unique_ptr<csph::render::FrameSink> sink;
+      if (scene.output.render.enabled && !no_render) {
+        sink = std::make_unique<csph::render::FrameSink>(scene.output.render, out_dir);
+        opt.on_frame = [&sink](const csph::Snapshot& s) { sink->submit(s); };
+        opt.frame_fields = scene.output.render.fields;
+      }
+#endif
+      csph::install_interrupt_handlers();
+      const csph::RunResult r = csph::run_scene(scene, opt);
+#ifdef CSPH_HAVE_RENDER
+      if (sink) sink->finish();
+#endif
+      if (!r.message.empty()) std::fprintf(stderr, "csph: %s\n", r.message.c_str());
+      if (!quiet)
+        std::fprintf(stderr, "csph: %s: %zu particles, %ld steps in %.1f s (%.3g particle-steps/s); outputs in %s\n",
+                     r.status.c_str(), r.particles, r.steps, r.wall_seconds,
+                     double(r.particles) * double(r.steps) / std::max(r.wall_seconds, 1e-9), out_dir.c_str());
+      return r.exit_code;
+    }
+    if (*bench) return bench_main(bench_scene, bench_sets, bench_steps, bench_threads);
+  } catch (const csph::SceneError& e) {
+    std::fprintf(stderr, "csph: error: %s\n", e.what());
+    return 2;
+  } catch (const csph::IoError& e) {
+    std::fprintf(stderr, "csph: error: %s\n", e.what());
+    return 4;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "csph: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,57 @@
+// ParticleSet: the particle store, a structure of arrays with named fields.
+//
+// One owner of allocation: `resize` sizes every array together, so their lengths cannot
+// disagree. Coordinates are the meridian plane (r, z) for axisymmetric runs, (x, y) for plane
+// strain. Each particle of an axisymmetric run is a ring: its mass `m` is the whole ring's
+// (m = ρ·2π r dr dz), so sums of m·v and m·v²/2 are the 3D body's momentum and energy.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace csph {
+
+struct ParticleSet {
+  // --- state advanced in time ---
+  std::vector<Vec2> x;          // position, m
+  std::vector<Vec2> v;          // velocity, m/s
+  std::vector<double> rho;      // density, kg/m³
+  std::vector<double> e;        // specific internal energy, J/kg
+  std::vector<Sym4> S;          // deviatoric stress, Pa, tension-positive
+  std::vector<double> plastic_strain;  // equivalent plastic strain ε̄p
+  std::vector<unsigned char> failed;   // 1 once a fracture model has failed the particle
+
+  // --- constant per particle ---
+  std::vector<double> m;        // mass, kg (axisymmetric: the ring's)
+  std::vector<double> spacing;  // representative diameter d, m
+  std::vector<int> body;        // body index
+  std::vector<unsigned char> fixed;  // held fixed by a boundary condition
+
+  // --- derived at each evaluation ---
+  std::vector<double> p;        // pressure, Pa (compression-positive)
+  std::vector<double> cs;       // longitudinal sound speed, m/s
+
+  // --- rates at the last evaluation ---
+  std::vector<Vec2> dv;         // acceleration, m/s²
+  std::vector<double> drho;     // dρ/dt
+  std::vector<double> de;       // de/dt
+  std::vector<Sym4> D;          // strain rate (symmetric part of the velocity gradient), 1/s
+  std::vector<double> spin;     // Ω_rz = (L_rz − L_zr)/2, 1/s
+  std::vector<Sym4> dS;         // deviatoric stress rate, Pa/s
+  std::vector<double> mu_max;   // largest |μ_ij| of the viscosity (time-step limit)
+
+  std::size_t size() const { return x.size(); }
+
+  void resize(std::size_t n) {
+    x.resize(n); v.resize(n); rho.resize(n); e.resize(n); S.resize(n);
+    plastic_strain.resize(n); failed.resize(n);
+    m.resize(n); spacing.resize(n); body.resize(n); fixed.resize(n);
+    p.resize(n); cs.resize(n);
+    dv.resize(n); drho.resize(n); de.resize(n); D.resize(n); dS.resize(n); spin.resize(n); mu_max.resize(n);
+  }
+};
+
+}  // namespace csph

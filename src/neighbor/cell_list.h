@@ -1,0 +1,47 @@
+// O(N) neighbour search: a uniform cell list (cell size = search radius) and a full neighbour
+// list in compressed-row form, each pair stored from both sides. Built in parallel and in a
+// fixed order (cells, then particle index), so the sums over neighbours are the same whatever
+// the thread count.
+#pragma once
+
+#include <vector>
+
+#include "core/types.h"
+
+namespace csph {
+
+struct NeighborList {
+  std::vector<int> offset;  // size n + 1; neighbours of i are index[offset[i] .. offset[i+1])
+  std::vector<int> index;
+  std::size_t pairs() const { return index.size(); }
+};
+
+struct NeighborFilter {
+  bool same_body_only = false;  // CSPH: kernel sums within a body only
+  bool include_self = false;    // the ring kernel's self term (other points of the own ring)
+};
+
+class CellList {
+ public:
+  // Sorts the points into cells of size `radius`.
+  void build(const std::vector<Vec2>& x, double radius);
+  // Every j with |x_i − x_j| < radius (and the filter), for every i.
+  void neighbors(const std::vector<Vec2>& x, const std::vector<int>& body, NeighborFilter f,
+                 NeighborList& out) const;
+  // As above, restricted to the subset `active` (flags), across bodies only, for contact.
+  void cross_body_neighbors(const std::vector<Vec2>& x, const std::vector<int>& body,
+                            const std::vector<unsigned char>& active, double radius,
+                            NeighborList& out) const;
+
+ private:
+  template <class Accept>
+  void for_each_candidate(const std::vector<Vec2>& x, int i, double radius2, Accept&& acc) const;
+
+  double radius_ = 0.0, x0_ = 0.0, y0_ = 0.0, inv_cell_ = 0.0;
+  int ncx_ = 0, ncy_ = 0;
+  std::vector<int> cell_start_;  // size ncells + 1
+  std::vector<int> sorted_;      // particle indices ordered by cell
+  std::vector<int> cell_of_;
+};
+
+}  // namespace csph

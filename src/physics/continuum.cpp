@@ -1,0 +1,145 @@
+// Fused SPH pair loop for the continuum equations (see continuum.h; method.md §1, §3).
+#include "physics/continuum.h"
+
+#include <cmath>
+
+#include "kernel/cubic_spline.h"
+#include "kernel/gaussian_ring.h"
+
+namespace csph {
+
+namespace {
+
+// Plane strain seen through the ring-kernel interface: hoop averages are 1.
+struct PlaneSpline {
+  CubicSpline2D k;
+  PairKernel eval(double, double, double dist2) const {
+    const double d = std::sqrt(dist2);
+    return {k.value(d), k.grad_factor(d), 1.0, 1.0};
+  }
+};
+
+template <class Kernel>
+void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm,
+                const Kernel& kernel) {
+  const int n = int(ps.size());
+  const double h = prm.h, alpha = prm.alpha, beta = prm.beta;
+  const double eps_h2 = 0.01 * h * h;
+
+  // σ/ρ² per particle (compression-positive), computed once.
+  struct SigmaOverRho2 {
+    double rr, zz, rz, tt;
+  };
+  std::vector<SigmaOverRho2> sr(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const double ir2 = 1.0 / (ps.rho[i] * ps.rho[i]);
+    const Sym4& S = ps.S[i];
+    sr[i] = {(ps.p[i] - S.rr) * ir2, (ps.p[i] - S.zz) * ir2, -S.rz * ir2, (ps.p[i] - S.tt) * ir2};
+  }
+
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    const double ri = ps.x[i][0], zi = ps.x[i][1];
+    const double uri = ps.v[i][0], uzi = ps.v[i][1];
+    const double rhoi = ps.rho[i], ci = ps.cs[i];
+    const SigmaOverRho2 si = sr[i];
+    double ar = 0, az = 0, evis = 0, mumax = 0;
+    double Lrr = 0, Lrz = 0, Lzr = 0, Lzz = 0, Ltt = 0;  // V_j-weighted: velocity gradient
+    double Grr = 0, Grz = 0, Gzr = 0, Gzz = 0, Gtt = 0;  // m_j-weighted: energy equation
+    for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const int j = nl.index[k];
+      const double rj = ps.x[j][0];
+      const double dr = ri - rj, dz = zi - ps.x[j][1];
+      const double d2 = dr * dr + dz * dz;
+      const PairKernel K = kernel.eval(ri, rj, d2);
+      const double q1 = K.q1, qp = 0.5 * (1.0 + K.q2), qm = 0.5 * (1.0 - K.q2);
+      const double a = ri - rj * q1;   // a_ij
+      const double b = ri * q1 - rj;   // b_ij
+      const double urj = ps.v[j][0];
+      const double uzij = uzi - ps.v[j][1];
+      const SigmaOverRho2 sj = sr[j];
+      const double mj = ps.m[j];
+      const double gm = K.g * mj;
+
+      // Monaghan–Gingold viscosity on the (r, z)-plane relative motion.
+      double pi_ij = 0.0;
+      const double vd = (uri - urj) * dr + uzij * dz;
+      if (vd < 0.0) {
+        const double mu = h * vd / (d2 + eps_h2);
+        const double cbar = 0.5 * (ci + ps.cs[j]);
+        const double rhobar = 0.5 * (rhoi + ps.rho[j]);
+        pi_ij = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+        mumax = std::max(mumax, -mu);
+      }
+
+      // Momentum (Eqs. 4–5).
+      ar += gm * (si.rr * a + si.rz * dz + sj.rr * (ri * qp - rj * q1) + sj.tt * ri * qm +
+                  sj.rz * dz * q1 + pi_ij * a);
+      az += gm * (si.rz * a + sj.rz * b + (si.zz + sj.zz + pi_ij) * dz);
+
+      // Velocity-gradient brackets (shared by continuity, strain rate and energy).
+      const double Brr = uri * a - urj * (ri * q1 - rj * qp);
+      const double Brz = dz * (uri - urj * q1);
+      const double Bzr = uzij * a;
+      const double Bzz = uzij * dz;
+      const double Btt = urj * rj * qm;
+      const double gv = gm / ps.rho[j];
+      Lrr += gv * Brr; Lrz += gv * Brz; Lzr += gv * Bzr; Lzz += gv * Bzz; Ltt += gv * Btt;
+      Grr += gm * Brr; Grz += gm * Brz; Gzr += gm * Bzr; Gzz += gm * Bzz; Gtt += gm * Btt;
+      evis += gm * pi_ij * (uri * a - urj * b + uzij * dz);
+    }
+    ps.dv[i] = Vec2(ar, az);
+    ps.drho[i] = -rhoi * (Lrr + Lzz + Ltt);
+    ps.de[i] = prm.energy ? -(si.rr * Grr + si.rz * (Grz + Gzr) + si.zz * Gzz + si.tt * Gtt) -
+                                0.5 * evis
+                          : 0.0;
+    ps.D[i] = Sym4{Lrr, Lzz, 0.5 * (Lrz + Lzr), Ltt};
+    ps.spin[i] = 0.5 * (Lrz - Lzr);
+    ps.mu_max[i] = mumax;
+  }
+}
+
+template <class Kernel>
+void density_loop(const ParticleSet& ps, const NeighborList& nl, const Kernel& kernel,
+                  std::vector<double>& out) {
+  const int n = int(ps.size());
+  out.assign(n, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const int j = nl.index[k];
+      s += ps.m[j] * kernel.eval(ps.x[i][0], ps.x[j][0], (ps.x[i] - ps.x[j]).squaredNorm()).w;
+    }
+    // The spline's self term is not in the list (its gradient vanishes); add its value here.
+    out[i] = s;
+  }
+}
+
+}  // namespace
+
+double kernel_support(const ContinuumParams& prm) {
+  return prm.geometry == Geometry::axisymmetric ? prm.cutoff * prm.h : 2.0 * prm.h;
+}
+
+void continuum_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
+  if (prm.geometry == Geometry::axisymmetric)
+    rates_loop(ps, nl, prm, GaussianRing{prm.h, prm.cutoff});
+  else
+    rates_loop(ps, nl, prm, PlaneSpline{CubicSpline2D{prm.h}});
+}
+
+void summation_density(const ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm,
+                       std::vector<double>& rho_out) {
+  if (prm.geometry == Geometry::axisymmetric) {
+    density_loop(ps, nl, GaussianRing{prm.h, prm.cutoff}, rho_out);
+  } else {
+    const CubicSpline2D k{prm.h};
+    density_loop(ps, nl, PlaneSpline{k}, rho_out);
+    for (std::size_t i = 0; i < ps.size(); ++i) rho_out[i] += ps.m[i] * k.value(0.0);
+  }
+}
+
+}  // namespace csph
+

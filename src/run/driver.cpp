@@ -1,0 +1,307 @@
+// The run driver (see driver.h).
+#include "run/driver.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/files.h"
+#include "io/vtp.h"
+#include "physics/contact.h"
+#include "scene/json_reader.h"
+#include "sim/fields.h"
+#include "sim/simulation.h"
+
+namespace csph {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::atomic<int> g_signal{0};
+
+void on_signal(int sig) {
+  if (g_signal.load() != 0) std::_Exit(128 + sig);  // second signal: leave at once
+  g_signal.store(sig);
+}
+
+long peak_rss_kb() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  return 0;
+}
+
+std::string clock_text(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = long(s + 0.5);
+  char buf[32];
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+class History {
+ public:
+  History(const std::string& path, const Simulation& sim, const std::vector<int>& probes)
+      : sim_(sim), probes_(probes) {
+    out_.open(path, std::ios::out | std::ios::trunc);
+    if (!out_) throw IoError(path + ": cannot write");
+    std::ostringstream h;
+    h << "time_s,step,dt_s,kinetic_J,internal_J,contact_stored_J,contact_damped_J,total_J,"
+         "momentum_z_kgmps,abs_momentum_z_kgmps";
+    for (const auto& b : sim.scene().bodies)
+      h << "," << b.name << ".mean_vz_mps," << b.name << ".momentum_z_kgmps";
+    for (const auto& p : sim.scene().probes)
+      h << ",probe." << p.name << ".vz_mps,probe." << p.name << ".vr_mps,probe." << p.name
+        << ".stress_zz_Pa,probe." << p.name << ".pressure_Pa";
+    if (sim.contact()) h << ",contact_force_N,contact_pairs";
+    out_ << h.str() << "\n";
+    out_.flush();
+  }
+
+  void row(const Energies& en) {
+    const auto& ps = sim_.particles();
+    const auto& sc = sim_.scene();
+    std::ostringstream r;
+    r << fmt17(sim_.time()) << "," << sim_.step() << "," << fmt17(sim_.last_limit().dt) << ","
+      << fmt17(en.kinetic) << "," << fmt17(en.internal) << "," << fmt17(en.contact) << ","
+      << fmt17(en.damped) << "," << fmt17(en.total()) << "," << fmt17(sim_.momentum_z()) << ","
+      << fmt17(sim_.abs_momentum_z());
+    const std::size_t nb = sc.bodies.size();
+    std::vector<double> mass(nb, 0.0), mom(nb, 0.0);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      mass[ps.body[i]] += ps.m[i];
+      mom[ps.body[i]] += ps.m[i] * ps.v[i][1];
+    }
+    for (std::size_t b = 0; b < nb; ++b) r << "," << fmt17(mom[b] / mass[b]) << "," << fmt17(mom[b]);
+    for (int i : probes_)
+      r << "," << fmt17(ps.v[i][1]) << "," << fmt17(ps.v[i][0]) << "," << fmt17(-ps.p[i] + ps.S[i].zz)
+        << "," << fmt17(ps.p[i]);
+    if (sim_.contact())
+      r << "," << fmt17(nb > 1 ? sim_.contact()->axial_force_on(1) : 0.0) << ","
+        << sim_.contact()->active_pairs();
+    out_ << r.str() << "\n";
+    out_.flush();
+    if (!out_) throw IoError("history.csv: write failed (disk full?)");
+  }
+
+ private:
+  const Simulation& sim_;
+  std::vector<int> probes_;
+  std::ofstream out_;
+};
+
+// Nearest particle to each probe's position (restricted to its body if named): probes are
+// Lagrangian, they follow that particle.
+std::vector<int> locate_probes(const Simulation& sim) {
+  std::vector<int> idx;
+  const auto& ps = sim.particles();
+  for (const auto& p : sim.scene().probes) {
+    int best = -1;
+    double bd = 1e300;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (p.body >= 0 && ps.body[i] != p.body) continue;
+      const double d = (ps.x[i] - p.position).squaredNorm();
+      if (d < bd) {
+        bd = d;
+        best = int(i);
+      }
+    }
+    idx.push_back(best);
+  }
+  return idx;
+}
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+void prepare_output_dir(const std::string& dir, bool overwrite) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw IoError(dir + ": exists and is not a directory");
+    if (!fs::is_empty(dir, ec) && !overwrite)
+      throw IoError(dir + ": output directory is not empty; pass --overwrite to replace its run");
+    if (overwrite)
+      for (const char* sub : {"vtp", "png"}) fs::remove_all(fs::path(dir) / sub, ec);
+  }
+  fs::create_directories(fs::path(dir) / "vtp", ec);
+  if (ec) throw IoError(dir + ": cannot create the output directory (" + ec.message() + ")");
+  const std::string probe = (fs::path(dir) / ".csph_write_test").string();
+  std::ofstream t(probe);
+  if (!t) throw IoError(dir + ": output directory is not writable");
+  t.close();
+  fs::remove(probe, ec);
+}
+
+RunResult run_scene(const SceneDesc& scene, const RunOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  const fs::path dir(opt.out_dir);
+  Simulation sim(scene);
+  const auto specs = registered_fields(sim);
+
+  // The scene's output.fields must name registered fields.
+  std::vector<std::string> wanted = scene.output.fields;
+  for (const auto& w : wanted) {
+    bool ok = false;
+    std::string names;
+    for (const auto& s : specs) {
+      ok = ok || s.name == w;
+      names += (names.empty() ? "" : ", ") + s.name;
+    }
+    if (!ok)
+      throw SceneError(scene.file + ": output.fields: expected field names among " + names +
+                       ", got \"" + w + "\"");
+  }
+  if (!wanted.empty())
+    for (const auto& f : opt.frame_fields)
+      if (std::find(wanted.begin(), wanted.end(), f) == wanted.end()) wanted.push_back(f);
+
+  write_file_atomic((dir / "scene.json").string(), scene.resolved.dump(2) + "\n");
+  const auto probes = locate_probes(sim);
+  History history((dir / "history.csv").string(), sim, probes);
+
+  const Energies e0 = sim.energies();
+  const double e_scale = std::max(std::abs(e0.total()), e0.kinetic);
+  std::vector<std::pair<double, std::string>> frames;
+  double next_hist = 0.0, next_frame = 0.0;
+  const double t_end = scene.end_s;
+  double first_contact = -1.0, last_contact = -1.0;
+  double max_energy_err = 0.0;
+  std::map<std::string, long> reasons;
+  RunResult res;
+  res.particles = sim.particles().size();
+
+  auto write_frame = [&]() {
+    char name[64];
+    std::snprintf(name, sizeof name, "vtp/frame_%05zu.vtp", frames.size());
+    Snapshot snap = make_snapshot(sim, specs, wanted);
+    write_vtp((dir / name).string(), snap);
+    frames.emplace_back(sim.time(), name);
+    write_pvd((dir / "frames.pvd").string(), frames);
+    if (opt.on_frame) opt.on_frame(snap);
+  };
+  auto outputs = [&](bool force) {
+    const double eps = 1e-9 * (scene.output.history_interval_s);
+    if (force || sim.time() + eps >= next_hist) {
+      const Energies en = sim.energies();
+      history.row(en);
+      if (e_scale > 0) max_energy_err = std::max(max_energy_err, std::abs(en.total() - e0.total()) / e_scale);
+      while (next_hist <= sim.time() + eps) next_hist += scene.output.history_interval_s;
+    }
+    const double epsf = 1e-9 * scene.output.frame_interval_s;
+    if (force || sim.time() + epsf >= next_frame) {
+      write_frame();
+      while (next_frame <= sim.time() + epsf) next_frame += scene.output.frame_interval_s;
+    }
+  };
+
+  const bool tty = !opt.quiet && isatty(STDERR_FILENO);
+  double last_print = -1.0;
+  g_signal.store(0);
+  outputs(true);
+  res.status = "completed";
+  std::optional<Instability> bad;
+  while (sim.time() < t_end * (1.0 - 1e-12) && (scene.max_steps == 0 || sim.step() < scene.max_steps)) {
+    const StepLimit& lim = sim.advance();
+    ++reasons[lim.reason];
+    if ((bad = sim.check())) {
+      res.status = "unstable";
+      res.exit_code = 3;
+      char msg[512];
+      const auto& x = sim.particles().x[bad->particle];
+      std::snprintf(msg, sizeof msg,
+                    "run went unstable at step %ld, t = %.6g s: particle %d (body \"%s\", at r/x = %.6g m, "
+                    "z/y = %.6g m): %s. The step was %.3g s, limited by %s; try a smaller time.cfl or time.dt_s.",
+                    bad->step, bad->time, bad->particle,
+                    scene.bodies[sim.particles().body[bad->particle]].name.c_str(), x[0], x[1],
+                    bad->what.c_str(), lim.dt, lim.reason.c_str());
+      res.message = msg;
+      break;
+    }
+    if (sim.contact() && sim.contact()->active_pairs() > 0) {
+      if (first_contact < 0) first_contact = sim.time();
+      last_contact = sim.time();
+    }
+    const bool last = sim.time() >= t_end * (1.0 - 1e-12);
+    outputs(last);
+    if (g_signal.load() != 0) {
+      res.status = "interrupted";
+      res.exit_code = 128 + g_signal.load();
+      if (!last) write_frame();
+      break;
+    }
+    if (tty) {
+      const double w = wall();
+      if (w - last_print > 0.5 || last) {
+        last_print = w;
+        const double frac = sim.time() / t_end;
+        const double sps = sim.step() / std::max(w, 1e-9);
+        std::fprintf(stderr, "\r[csph] %5.1f %%  t = %.4g s  step %ld  %.0f steps/s  ETA %s   ",
+                     100.0 * frac, sim.time(), sim.step(), sps,
+                     clock_text(frac > 0 ? w * (1.0 - frac) / frac : -1).c_str());
+        std::fflush(stderr);
+      }
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+
+  res.steps = sim.step();
+  res.wall_seconds = wall();
+  const Energies en = sim.energies();
+  json s;
+  s["status"] = res.status;
+  if (!res.message.empty()) s["message"] = res.message;
+  s["scene"] = scene.name;
+  s["particles"] = res.particles;
+  s["steps"] = res.steps;
+  s["time_s"] = sim.time();
+  s["wall_seconds"] = res.wall_seconds;
+  s["particle_steps_per_second"] = double(res.particles) * double(res.steps) / std::max(res.wall_seconds, 1e-12);
+  s["threads"] = omp_get_max_threads();
+  s["peak_memory_MB"] = double(peak_rss_kb()) / 1024.0;
+  s["modules"] = sim.modules();
+  s["neighbor_pairs"] = sim.neighbor_pairs();
+  s["energy"] = {{"initial_J", e0.total()},      {"final_J", en.total()},
+                 {"kinetic_J", en.kinetic},      {"internal_J", en.internal},
+                 {"contact_stored_J", en.contact}, {"contact_damped_J", en.damped},
+                 {"relative_error", e_scale > 0 ? std::abs(en.total() - e0.total()) / e_scale : 0.0},
+                 {"max_relative_error", max_energy_err}};
+  s["momentum_z_kgmps"] = {{"final", sim.momentum_z()}, {"abs_sum", sim.abs_momentum_z()}};
+  s["time_step"] = {{"last_s", sim.last_limit().dt}, {"limited_by", reasons}};
+  if (sim.contact()) {
+    s["contact"] = {{"first_time_s", first_contact >= 0 ? json(first_contact) : json(nullptr)},
+                    {"last_time_s", last_contact >= 0 ? json(last_contact) : json(nullptr)}};
+  }
+  const auto& tm = sim.timers();
+  s["timers_s"] = {{"neighbors", tm.neighbors}, {"material", tm.material}, {"continuum", tm.continuum},
+                   {"contact", tm.contact},     {"update", tm.update}};
+  s["frames"] = frames.size();
+  write_file_atomic((dir / "summary.json").string(), s.dump(2) + "\n");
+  return res;
+}
+
+}  // namespace csph

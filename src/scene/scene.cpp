@@ -1,0 +1,271 @@
+// Scene file → SceneDesc, strictly (every key read, every value checked; see docs/scene.md).
+#include "scene/scene.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scene/json_reader.h"
+
+namespace csph {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kHuge = 1e300;
+
+MaterialDesc parse_material(const JsonNode& n, const std::string& name) {
+  MaterialDesc m;
+  m.name = name;
+  m.density = n.number("density", std::nullopt, Bounds::range(1e-3, 1e6));
+  if (m.density <= 0) n.fail("density", "a positive density in kg/m^3", nullptr);
+  m.shear_modulus = n.number("shear_modulus", 0.0, Bounds::range(0.0, 1e15));
+  m.youngs_modulus = n.number("youngs_modulus", 0.0, Bounds::range(0.0, 1e15));
+
+  const JsonNode eos = n.at("eos");
+  m.eos.type = eos.string("type", "mie_gruneisen", {"mie_gruneisen"});
+  m.eos.c0 = eos.number("c0", std::nullopt, {1e-3, 1e6, true});
+  m.eos.s = eos.number("s", 0.0, Bounds::range(0.0, 10.0));
+  m.eos.gamma0 = eos.number("gamma0", 0.0, Bounds::range(0.0, 10.0));
+
+  if (auto st = n.child("strength")) {
+    m.strength.type = st->string("type", "elastic", {"elastic", "von_mises_power_law", "none"});
+    if (m.strength.type == "von_mises_power_law") {
+      m.strength.yield_stress = st->number("yield_stress", std::nullopt, Bounds::positive(1e13));
+      m.strength.hardening_modulus =
+          st->number("hardening_modulus", 0.0, Bounds::nonnegative(1e13));
+      m.strength.hardening_exponent =
+          st->number("hardening_exponent", 1.0, Bounds::range(0.0, 10.0));
+    }
+  }
+  if (m.strength.type != "none" && m.shear_modulus <= 0.0)
+    n.fail("shear_modulus", "a positive shear modulus for a material with strength \"" +
+                                m.strength.type + "\"",
+           nullptr);
+
+  if (auto fr = n.child("fracture")) {
+    m.fracture.type = fr->string("type", "none", {"none", "pmin"});
+    if (m.fracture.type == "pmin") {
+      m.fracture.pmin = fr->number("pmin", std::nullopt, Bounds::range(-1e13, 0.0));
+      m.fracture.failed_keeps_deviatoric = fr->boolean("failed_keeps_deviatoric", false);
+      m.fracture.failed_keeps_tension = fr->boolean("failed_keeps_tension", false);
+    }
+  }
+  return m;
+}
+
+ShapeDesc parse_shape(const JsonNode& n) {
+  ShapeDesc s;
+  std::string type = n.string("type", std::nullopt, {"cylinder", "rod", "sphere", "plate", "disc", "box"});
+  if (type == "rod") type = "cylinder";
+  if (type == "disc") type = "plate";
+  s.type = type;
+  const Bounds len = Bounds::positive(1e3);
+  if (type == "cylinder") {
+    s.radius = n.number("radius", std::nullopt, len);
+    s.length = n.number("length", std::nullopt, len);
+    s.center = n.vec2("center", Vec2(0, 0), Bounds::range(-1e3, 1e3));
+  } else if (type == "sphere") {
+    s.radius = n.number("radius", std::nullopt, len);
+    s.center = n.vec2("center", Vec2(0, 0), Bounds::range(-1e3, 1e3));
+  } else if (type == "plate") {
+    s.radius = n.number("radius", std::nullopt, len);
+    s.thickness = n.number("thickness", std::nullopt, len);
+    s.center = n.vec2("center", Vec2(0, 0), Bounds::range(-1e3, 1e3));
+  } else {
+    s.min = n.vec2("min", std::nullopt, Bounds::range(-1e3, 1e3));
+    s.max = n.vec2("max", std::nullopt, Bounds::range(-1e3, 1e3));
+    if (!(s.max[0] > s.min[0]) || !(s.max[1] > s.min[1]))
+      n.fail("max", "a corner above and right of \"min\" (max > min in both coordinates)", nullptr);
+  }
+  return s;
+}
+
+}  // namespace
+
+SceneDesc parse_scene(const json& doc, const std::string& file) {
+  JsonReader reader(doc, file);
+  JsonNode root = reader.root();
+  SceneDesc sc;
+  sc.file = file;
+  sc.name = root.string("name", std::filesystem::path(file).stem().string());
+  sc.description = root.string("description", "");
+  const std::string geo = root.string("geometry", "axisymmetric", {"axisymmetric", "plane_strain"});
+  sc.geometry = geo == "axisymmetric" ? Geometry::axisymmetric : Geometry::plane_strain;
+
+  const JsonNode res = root.at("resolution");
+  sc.h = res.number("h", std::nullopt, Bounds::positive(1.0));
+  sc.nph = res.number("nph", 1.5, Bounds::range(0.5, 4.0));
+  sc.mass = res.string("mass", "volume", {"volume", "eq13"});
+
+  {
+    const auto kn = root.child("kernel");
+    const std::string def = sc.geometry == Geometry::axisymmetric ? "gaussian_ring" : "cubic_spline";
+    sc.kernel = kn ? kn->string("type", def, {"gaussian_ring", "cubic_spline"}) : def;
+    if (sc.geometry == Geometry::plane_strain && sc.kernel != "cubic_spline")
+      throw SceneError(file + ": kernel.type: expected \"cubic_spline\" for plane_strain geometry, got \"" +
+                       sc.kernel + "\"");
+    if (sc.geometry == Geometry::axisymmetric && sc.kernel != "gaussian_ring")
+      throw SceneError(file + ": kernel.type: expected \"gaussian_ring\" for axisymmetric geometry, got \"" +
+                       sc.kernel + "\"");
+    sc.kernel_cutoff = kn ? kn->number("cutoff", 2.0, Bounds::range(1.5, 5.0)) : 2.0;
+  }
+
+  const JsonNode time = root.at("time");
+  sc.end_s = time.number("end_s", std::nullopt, Bounds::positive(1e3));
+  if (time.has("dt_s")) {
+    sc.dt_s = time.number("dt_s", std::nullopt, Bounds::positive(1.0));
+    if (time.has("cfl"))
+      time.fail("cfl", "either time.dt_s (fixed step) or time.cfl, not both", nullptr);
+  } else {
+    sc.cfl = time.number("cfl", 0.3, Bounds::positive(10.0));
+  }
+  sc.max_steps = time.integer("max_steps", 0, 0, 1L << 40);
+
+  if (auto vis = root.child("viscosity")) {
+    sc.visc_alpha = vis->number("alpha", 1.0, Bounds::range(0.0, 100.0));
+    sc.visc_beta = vis->number("beta", 1.0, Bounds::range(0.0, 100.0));
+  }
+  sc.threads = int(root.integer("threads", 0, 0, 1024));
+
+  if (auto c = root.child("contact")) {
+    sc.contact.method = c->string("method", "csph", {"csph", "rsph", "none"});
+    sc.contact.boundary_threshold = c->number("boundary_threshold", 0.88, Bounds::range(0.1, 0.999));
+    sc.contact.critical_angle_deg = c->number("critical_angle_deg", 70.0, Bounds::range(0.0, 180.0));
+    sc.contact.stiffness_coefficient =
+        c->string("stiffness_coefficient", "youngs", {"youngs", "none"});
+    sc.contact.colour_volume =
+        c->string("colour_volume", "spacing_squared", {"spacing_squared", "mass_density"});
+    sc.contact.penalty_scale = c->number("penalty_scale", 1.0, Bounds::range(0.0, 1e3));
+    sc.contact.damping = c->string("damping", "paper", {"paper", "approach_only"});
+  } else {
+    sc.contact.method = "csph";
+  }
+
+  // materials: an object of name → material
+  const JsonNode mats = root.at("materials");
+  if (mats.size() == 0) mats.fail("", "at least one material", &mats.raw());
+  for (const auto& name : mats.keys()) sc.materials.push_back(parse_material(mats.at(name), name));
+
+  const JsonNode bodies = root.at("bodies", "an array");
+  if (bodies.size() == 0) throw SceneError(file + ": bodies: expected at least one body, got an empty array");
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const JsonNode b = bodies[k];
+    BodyDesc bd;
+    bd.name = b.string("name", std::nullopt);
+    if (bd.name.empty() || bd.name.find_first_of(" ,.\"") != std::string::npos)
+      b.fail("name", "a non-empty name without spaces, commas, dots or quotes", nullptr);
+    for (const auto& other : sc.bodies)
+      if (other.name == bd.name) b.fail("name", "a name no other body has", nullptr);
+    bd.material = b.string("material", std::nullopt);
+    for (std::size_t m = 0; m < sc.materials.size(); ++m)
+      if (sc.materials[m].name == bd.material) bd.material_index = int(m);
+    if (bd.material_index < 0) b.fail("material", "the name of a material in \"materials\"", nullptr);
+    bd.shape = parse_shape(b.at("shape"));
+    bd.velocity = b.vec2("velocity", Vec2(0, 0), Bounds::range(-1e5, 1e5));
+    if (auto bcs = b.child("boundary_conditions")) {
+      if (!bcs->is_array()) b.fail("boundary_conditions", "an array", nullptr);
+      for (std::size_t q = 0; q < bcs->size(); ++q) {
+        const JsonNode bc = (*bcs)[q];
+        BoundaryDesc d;
+        d.type = bc.string("type", std::nullopt, {"clamped_rim"});
+        d.width = bc.number("width", std::nullopt, Bounds::positive(1e3));
+        bd.boundaries.push_back(d);
+      }
+    }
+    sc.bodies.push_back(bd);
+  }
+  if (sc.geometry == Geometry::axisymmetric) {
+    for (std::size_t k = 0; k < sc.bodies.size(); ++k) {
+      const auto& s = sc.bodies[k].shape;
+      const std::string where = file + ": bodies[" + std::to_string(k) + "].shape";
+      if (s.type != "box" && s.center[0] != 0.0)
+        throw SceneError(where + ".center: expected r = 0 for a " + s.type +
+                         " in axisymmetric geometry (it is centred on the axis), got r = " +
+                         std::to_string(s.center[0]));
+      if (s.type == "box" && s.min[0] < 0.0)
+        throw SceneError(where + ".min: expected r >= 0 in axisymmetric geometry, got r = " +
+                         std::to_string(s.min[0]));
+    }
+  }
+
+  if (auto probes = root.child("probes")) {
+    if (!probes->is_array()) root.fail("probes", "an array", nullptr);
+    for (std::size_t k = 0; k < probes->size(); ++k) {
+      const JsonNode p = (*probes)[k];
+      ProbeDesc pd;
+      pd.name = p.string("name", std::nullopt);
+      if (pd.name.empty() || pd.name.find_first_of(" ,.\"") != std::string::npos)
+        p.fail("name", "a non-empty name without spaces, commas, dots or quotes", nullptr);
+      pd.position = p.vec2("position", std::nullopt, Bounds::range(-1e3, 1e3));
+      if (p.has("body")) {
+        const std::string bn = p.string("body", std::nullopt);
+        for (std::size_t b = 0; b < sc.bodies.size(); ++b)
+          if (sc.bodies[b].name == bn) pd.body = int(b);
+        if (pd.body < 0) p.fail("body", "the name of a body", nullptr);
+      }
+      sc.probes.push_back(pd);
+    }
+  }
+
+  const JsonNode out = root.at("output");
+  sc.output.history_interval_s =
+      out.number("history_interval_s", sc.end_s / 1000.0, Bounds::positive(kHuge));
+  sc.output.frame_interval_s = out.number("frame_interval_s", sc.end_s / 20.0, Bounds::positive(kHuge));
+  sc.output.fields = out.strings("fields", std::vector<std::string>{});
+  sc.output.checkpoint_every_steps = out.integer("checkpoint_every_steps", 0, 0, 1L << 40);
+  if (auto r = out.child("render")) {
+    RenderRequest& rq = sc.output.render;
+    rq.enabled = r->boolean("enabled", true);
+    rq.fields = r->strings("fields", rq.fields);
+    rq.width = int(r->integer("width", 1280, 16, 8192));
+    rq.height = int(r->integer("height", 720, 16, 8192));
+    rq.mirror_axis = r->boolean("mirror_axis", true);
+    if (auto ranges = r->child("ranges")) {
+      for (const auto& f : ranges->keys()) {
+        const Vec2 mm = ranges->vec2(f, std::nullopt);
+        if (!(mm[1] > mm[0])) ranges->fail(f, "[min, max] with max > min", nullptr);
+        rq.ranges[f] = {mm[0], mm[1]};
+      }
+    }
+    if (r->has("region")) {
+      const JsonNode reg = r->at("region", "an array");
+      if (reg.size() != 4) r->fail("region", "[xmin, xmax, ymin, ymax] in m", &reg.raw());
+      const auto& a = reg.raw();
+      for (const auto& v : a)
+        if (!v.is_number()) r->fail("region", "[xmin, xmax, ymin, ymax] in m", &a);
+      rq.region = std::array<double, 4>{a[0].get<double>(), a[1].get<double>(), a[2].get<double>(),
+                                        a[3].get<double>()};
+      if (!((*rq.region)[1] > (*rq.region)[0] && (*rq.region)[3] > (*rq.region)[2]))
+        r->fail("region", "xmax > xmin and ymax > ymin", &a);
+    }
+  }
+
+  reader.check_all_read();
+  sc.resolved = reader.resolved();
+  return sc;
+}
+
+SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw SceneError(path + ": expected a readable scene file, got " +
+                     (std::filesystem::exists(path, ec) ? "something that is not a regular file"
+                                                        : "no such file"));
+  const auto size = std::filesystem::file_size(path, ec);
+  if (size > 16u * 1024u * 1024u)
+    throw SceneError(path + ": expected a scene file of at most 16 MiB, got " + std::to_string(size) +
+                     " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": expected a readable scene file, got a file that cannot be opened");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json doc = parse_json_text(ss.str(), path);
+  if (!doc.is_object())
+    throw SceneError(path + ": (top level): expected an object, got " + doc.dump().substr(0, 40));
+  for (const auto& o : overrides) apply_override(doc, o, path);
+  return parse_scene(doc, path);
+}
+
+}  // namespace csph

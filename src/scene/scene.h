@@ -1,0 +1,140 @@
+// SceneDesc: the fully validated description of a run, read from a JSON scene file.
+//
+// Plain structs only; SI units throughout. docs/scene.md lists every key with its default.
+// Parsing is strict: a key the program does not read is an error, and every value read (or
+// the default used) is written to the resolved scene, DIR/scene.json.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "io/render_request.h"
+#include "io/snapshot.h"
+
+namespace csph {
+
+struct EosDesc {
+  std::string type = "mie_gruneisen";
+  double c0 = 0.0;      // bulk sound speed, m/s
+  double s = 0.0;       // Hugoniot slope Us = c0 + s·up
+  double gamma0 = 0.0;  // Grüneisen coefficient
+};
+
+struct StrengthDesc {
+  std::string type = "elastic";  // "elastic" | "von_mises_power_law" | "none" (fluid)
+  double yield_stress = 0.0;     // Y0, Pa
+  double hardening_modulus = 0.0;   // A, Pa   (σ_y = Y0 + A·ε̄pⁿ)
+  double hardening_exponent = 1.0;  // n
+};
+
+struct FractureDesc {
+  std::string type = "none";  // "none" | "pmin"
+  double pmin = 0.0;          // Pa (negative: tension)
+  bool failed_keeps_deviatoric = false;
+  bool failed_keeps_tension = false;
+};
+
+struct MaterialDesc {
+  std::string name;
+  double density = 0.0;         // ρ0, kg/m³
+  double shear_modulus = 0.0;   // G, Pa
+  double youngs_modulus = 0.0;  // E, Pa (contact stiffness, bar speed)
+  EosDesc eos;
+  StrengthDesc strength;
+  FractureDesc fracture;
+};
+
+struct ShapeDesc {
+  std::string type;  // "cylinder" (alias "rod"), "sphere", "plate" (alias "disc"), "box"
+  double radius = 0.0;     // cylinder, sphere, plate
+  double length = 0.0;     // cylinder, along z (y)
+  double thickness = 0.0;  // plate, along z (y)
+  Vec2 center{0.0, 0.0};   // cylinder, sphere, plate
+  Vec2 min{0.0, 0.0}, max{0.0, 0.0};  // box corners in the meridian plane
+};
+
+struct BoundaryDesc {
+  std::string type;       // "clamped_rim" (plate), "fixed_region"
+  double width = 0.0;     // clamped_rim: radial width held fixed, m
+};
+
+struct BodyDesc {
+  std::string name;
+  std::string material;
+  int material_index = -1;
+  ShapeDesc shape;
+  Vec2 velocity{0.0, 0.0};
+  std::vector<BoundaryDesc> boundaries;
+};
+
+struct ProbeDesc {
+  std::string name;
+  Vec2 position{0.0, 0.0};
+  int body = -1;  // restrict to one body (index), or -1: nearest particle of any body
+};
+
+struct ContactDesc {
+  std::string method = "csph";      // "csph" | "rsph" | "none"
+  double boundary_threshold = 0.88; // s_b: colour sum below it marks a boundary particle
+  double critical_angle_deg = 70.0; // θc of Eq. 22
+  std::string stiffness_coefficient = "youngs"; // Eq. 16 λ2 term: "youngs" E*, or "none"
+  std::string colour_volume = "spacing_squared";  // Eq. 19 V_j: "spacing_squared" | "mass_density"
+  double penalty_scale = 1.0;       // multiplies both terms of Eq. 16
+  std::string damping = "paper";    // Eq. 16 rate term: "paper" (signed, total ≥ 0) | "approach_only"
+};
+
+struct OutputDesc {
+  double history_interval_s = 0.0;
+  double frame_interval_s = 0.0;
+  std::vector<std::string> fields;  // empty = all registered fields
+  RenderRequest render;
+  long checkpoint_every_steps = 0;
+};
+
+struct SceneDesc {
+  std::string file;  // path it was read from (for messages)
+  std::string name;
+  std::string description;
+  Geometry geometry = Geometry::axisymmetric;
+
+  // resolution
+  double h = 0.0;    // smoothing length, m
+  double nph = 0.0;  // particles per smoothing length: spacing d0 = h / nph
+  std::string mass = "volume";  // "volume": m = ρ0 V;  "eq13": paper Eq. 13
+
+  // kernel
+  std::string kernel = "gaussian_ring";  // axisymmetric default; plane strain: "cubic_spline"
+  double kernel_cutoff = 2.0;             // Gaussian cut-off radius in units of h
+
+  // time
+  double end_s = 0.0;
+  std::optional<double> dt_s;  // fixed step, or
+  double cfl = 0.3;            // CFL factor when dt_s is absent
+  long max_steps = 0;          // 0: unlimited
+
+  // artificial viscosity (Monaghan & Gingold)
+  double visc_alpha = 1.0;
+  double visc_beta = 1.0;
+
+  int threads = 0;  // 0: OpenMP default
+
+  ContactDesc contact;
+  std::vector<MaterialDesc> materials;
+  std::vector<BodyDesc> bodies;
+  std::vector<ProbeDesc> probes;
+  OutputDesc output;
+
+  nlohmann::json resolved;  // the scene as run, every default filled in
+
+  double spacing() const { return h / nph; }
+};
+
+// Reads and validates a scene file; `overrides` are "--set key.path=JSON" assignments.
+// Throws SceneError with a message naming the file, the key and what was expected.
+SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+SceneDesc parse_scene(const nlohmann::json& doc, const std::string& file);
+
+}  // namespace csph

@@ -1,0 +1,117 @@
+// Field registry and snapshots (see fields.h).
+#include "sim/fields.h"
+
+#include <algorithm>
+
+#include "material/strength.h"
+#include "physics/contact.h"
+#include "sim/simulation.h"
+
+namespace csph {
+
+namespace {
+
+using Fill = std::function<void(const Simulation&, std::vector<double>&)>;
+
+FieldSpec scalar(std::string name, std::string unit, std::function<double(const ParticleSet&, std::size_t)> f) {
+  return {std::move(name), std::move(unit), 1, {},
+          [f](const Simulation& s, std::vector<double>& out) {
+            const auto& ps = s.particles();
+            out.resize(ps.size());
+            for (std::size_t i = 0; i < ps.size(); ++i) out[i] = f(ps, i);
+          }};
+}
+
+FieldSpec vector2(std::string name, std::string unit, std::function<Vec2(const Simulation&, std::size_t)> f) {
+  return {std::move(name), std::move(unit), 3, {},
+          [f](const Simulation& s, std::vector<double>& out) {
+            const std::size_t n = s.particles().size();
+            out.resize(3 * n);
+            for (std::size_t i = 0; i < n; ++i) {
+              const Vec2 v = f(s, i);
+              out[3 * i] = v[0];
+              out[3 * i + 1] = v[1];
+              out[3 * i + 2] = 0.0;
+            }
+          }};
+}
+
+bool has(const Simulation& s, const char* module) {
+  const auto& m = s.modules();
+  return std::find(m.begin(), m.end(), module) != m.end();
+}
+
+}  // namespace
+
+std::vector<FieldSpec> registered_fields(const Simulation& sim) {
+  std::vector<FieldSpec> f;
+  f.push_back(vector2("velocity", "m/s", [](const Simulation& s, std::size_t i) { return s.particles().v[i]; }));
+  f.push_back(scalar("pressure", "Pa", [](const ParticleSet& p, std::size_t i) { return p.p[i]; }));
+  f.push_back({"stress", "Pa", 4, {"rr", "zz", "rz", "tt"},
+               [](const Simulation& s, std::vector<double>& out) {
+                 // Cauchy stress, tension-positive: σ = −P I + S.
+                 const auto& ps = s.particles();
+                 out.resize(4 * ps.size());
+                 for (std::size_t i = 0; i < ps.size(); ++i) {
+                   out[4 * i] = -ps.p[i] + ps.S[i].rr;
+                   out[4 * i + 1] = -ps.p[i] + ps.S[i].zz;
+                   out[4 * i + 2] = ps.S[i].rz;
+                   out[4 * i + 3] = -ps.p[i] + ps.S[i].tt;
+                 }
+               }});
+  f.push_back(scalar("density", "kg/m^3", [](const ParticleSet& p, std::size_t i) { return p.rho[i]; }));
+  f.push_back(scalar("internal_energy", "J/kg", [](const ParticleSet& p, std::size_t i) { return p.e[i]; }));
+  const double h = sim.scene().h;
+  f.push_back(scalar("smoothing_length", "m", [h](const ParticleSet&, std::size_t) { return h; }));
+  f.push_back(scalar("mass", "kg", [](const ParticleSet& p, std::size_t i) { return p.m[i]; }));
+  f.push_back(scalar("sound_speed", "m/s", [](const ParticleSet& p, std::size_t i) { return p.cs[i]; }));
+  if (has(sim, "elasticity_jaumann"))
+    f.push_back(scalar("von_mises_stress", "Pa", [](const ParticleSet& p, std::size_t i) { return von_mises(p.S[i]); }));
+  if (has(sim, "plasticity_von_mises"))
+    f.push_back(scalar("plastic_strain", "1", [](const ParticleSet& p, std::size_t i) { return p.plastic_strain[i]; }));
+  if (has(sim, "fracture_pmin"))
+    f.push_back(scalar("failed", "", [](const ParticleSet& p, std::size_t i) { return double(p.failed[i]); }));
+  if (sim.contact()) {
+    f.push_back({"boundary", "", 1, {}, [](const Simulation& s, std::vector<double>& out) {
+                   const auto& b = s.contact()->boundary();
+                   out.assign(b.begin(), b.end());
+                 }});
+    f.push_back({"colour", "1", 1, {}, [](const Simulation& s, std::vector<double>& out) {
+                   out = s.contact()->colour();
+                 }});
+    f.push_back(vector2("normal", "1", [](const Simulation& s, std::size_t i) { return s.contact()->normal()[i]; }));
+    f.push_back(vector2("contact_force", "N", [](const Simulation& s, std::size_t i) { return s.contact()->force()[i]; }));
+    f.push_back({"penetration", "m", 1, {}, [](const Simulation& s, std::vector<double>& out) {
+                   out = s.contact()->penetration();
+                 }});
+  }
+  return f;
+}
+
+Snapshot make_snapshot(const Simulation& sim, const std::vector<FieldSpec>& specs,
+                       const std::vector<std::string>& wanted) {
+  const auto& ps = sim.particles();
+  Snapshot s;
+  s.time_s = sim.time();
+  s.step = sim.step();
+  s.geometry = sim.scene().geometry;
+  const std::size_t n = ps.size();
+  s.x.resize(n);
+  s.y.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x[i] = ps.x[i][0];
+    s.y[i] = ps.x[i][1];
+  }
+  s.spacing = ps.spacing;
+  s.body = ps.body;
+  for (const auto& b : sim.scene().bodies) s.body_names.push_back(b.name);
+  for (const auto& spec : specs) {
+    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), spec.name) == wanted.end()) continue;
+    SnapshotField f{spec.name, spec.unit, spec.components, spec.component_names, {}};
+    spec.fill(sim, f.data);
+    s.fields.push_back(std::move(f));
+  }
+  return s;
+}
+
+}  // namespace csph

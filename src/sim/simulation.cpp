@@ -1,0 +1,261 @@
+// Simulation: module set-up from the scene, rate evaluation and the leapfrog step.
+#include "sim/simulation.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "physics/contact.h"
+#include "scene/build.h"
+
+namespace csph {
+
+namespace {
+
+double now() { return omp_get_wtime(); }
+
+}  // namespace
+
+Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
+  if (scene_.threads > 0) omp_set_num_threads(scene_.threads);
+  ps_ = build_particles(scene_);
+
+  // Materials per body; each module is added only if some body needs it.
+  bool any_strength = false, any_plastic = false, any_fracture = false;
+  for (const auto& b : scene_.bodies) {
+    const MaterialDesc& m = scene_.materials[b.material_index];
+    BodyModel bm;
+    bm.eos = MieGruneisen{m.density, m.eos.c0, m.eos.s, m.eos.gamma0};
+    bm.rho0 = m.density;
+    bm.G = m.shear_modulus;
+    bm.E = m.youngs_modulus > 0.0 ? m.youngs_modulus
+                                  : 9.0 * m.density * m.eos.c0 * m.eos.c0 * m.shear_modulus /
+                                        (3.0 * m.density * m.eos.c0 * m.eos.c0 + m.shear_modulus);
+    bm.strength = m.strength.type != "none";
+    bm.plastic = m.strength.type == "von_mises_power_law";
+    bm.hardening = {m.strength.yield_stress, m.strength.hardening_modulus,
+                    m.strength.hardening_exponent};
+    bm.fracture = m.fracture.type == "pmin";
+    bm.pmin = m.fracture.pmin;
+    bm.failed_keeps_deviatoric = m.fracture.failed_keeps_deviatoric;
+    bm.failed_keeps_tension = m.fracture.failed_keeps_tension;
+    any_strength |= bm.strength;
+    any_plastic |= bm.plastic;
+    any_fracture |= bm.fracture;
+    models_.push_back(bm);
+  }
+
+  cprm_.geometry = scene_.geometry;
+  cprm_.h = scene_.h;
+  cprm_.cutoff = scene_.kernel_cutoff;
+  cprm_.alpha = scene_.visc_alpha;
+  cprm_.beta = scene_.visc_beta;
+  cprm_.energy = true;
+
+  const bool axi = scene_.geometry == Geometry::axisymmetric;
+  filter_.include_self = axi;  // the ring kernel's self term (see continuum.h)
+  const bool multi = scene_.bodies.size() > 1;
+  filter_.same_body_only = scene_.contact.method != "rsph";
+
+  modules_.push_back(axi ? "continuum_ring_kernel" : "continuum_cubic_spline");
+  modules_.push_back("eos_mie_gruneisen");
+  if (any_strength) modules_.push_back("elasticity_jaumann");
+  if (any_plastic) modules_.push_back("plasticity_von_mises");
+  if (any_fracture) modules_.push_back("fracture_pmin");
+  if (scene_.visc_alpha > 0.0 || scene_.visc_beta > 0.0) modules_.push_back("artificial_viscosity");
+  modules_.push_back("energy_equation");
+  if (multi && scene_.contact.method == "csph") {
+    contact_ = std::make_unique<Contact>(scene_, models_);
+    modules_.push_back("contact_csph");
+  } else if (multi && scene_.contact.method == "rsph") {
+    modules_.push_back("contact_rsph_kernel");
+  }
+
+  for (std::size_t i = 0; i < ps_.size(); ++i)
+    max_initial_speed_ = std::max(max_initial_speed_, ps_.v[i].norm());
+
+  // Paper Eq. 13: m_i = V_i Σ_j ρ_j W_ij V_j (the kernel-smoothed density times the volume).
+  if (scene_.mass == "eq13") {
+    cells_.build(ps_.x, kernel_support(cprm_));
+    cells_.neighbors(ps_.x, ps_.body, filter_, nl_);
+    std::vector<double> vol(ps_.size()), smooth;
+    ParticleSet tmp = ps_;
+    for (std::size_t i = 0; i < ps_.size(); ++i) vol[i] = ps_.m[i] / ps_.rho[i];
+    for (std::size_t i = 0; i < ps_.size(); ++i) tmp.m[i] = ps_.rho[i] * vol[i];
+    summation_density(tmp, nl_, cprm_, smooth);  // Σ_j ρ_j V_j W_ij
+    for (std::size_t i = 0; i < ps_.size(); ++i) ps_.m[i] = vol[i] * smooth[i];
+  }
+
+  evaluate();
+  update_material();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::update_material() {
+  const int n = int(ps_.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const BodyModel& bm = models_[ps_.body[i]];
+    const auto r = bm.eos.eval(ps_.rho[i], ps_.e[i]);
+    double p = r.p;
+    if (bm.fracture) {
+      if (p < bm.pmin) ps_.failed[i] = 1;
+      if (ps_.failed[i]) {
+        if (!bm.failed_keeps_tension && p < 0.0) p = 0.0;
+        if (!bm.failed_keeps_deviatoric) ps_.S[i] = Sym4{};
+      }
+    }
+    ps_.p[i] = p;
+    ps_.cs[i] = std::sqrt(r.c2 + (bm.strength ? 4.0 * bm.G / (3.0 * ps_.rho[i]) : 0.0));
+  }
+}
+
+void Simulation::evaluate() {
+  double t0 = now();
+  cells_.build(ps_.x, kernel_support(cprm_));
+  cells_.neighbors(ps_.x, ps_.body, filter_, nl_);
+  double t1 = now();
+  timers_.neighbors += t1 - t0;
+  update_material();
+  double t2 = now();
+  timers_.material += t2 - t1;
+  continuum_rates(ps_, nl_, cprm_);
+  const int n = int(ps_.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const BodyModel& bm = models_[ps_.body[i]];
+    const bool frozen = !bm.strength || (ps_.failed[i] && !bm.failed_keeps_deviatoric);
+    ps_.dS[i] = frozen ? Sym4{} : jaumann_rate(ps_.S[i], ps_.D[i], ps_.spin[i], bm.G);
+  }
+  double t3 = now();
+  timers_.continuum += t3 - t2;
+  if (contact_) {
+    contact_->compute(ps_, cells_, nl_);
+    timers_.contact += now() - t3;
+  }
+  apply_boundary_conditions();
+}
+
+void Simulation::apply_boundary_conditions() {
+  const int n = int(ps_.size());
+  for (int i = 0; i < n; ++i)
+    if (ps_.fixed[i]) ps_.dv[i] = Vec2(0, 0);
+}
+
+StepLimit Simulation::choose_dt() const {
+  if (scene_.dt_s) return {*scene_.dt_s, "fixed", -1};
+  const double h = scene_.h;
+  StepLimit best{std::numeric_limits<double>::infinity(), "sound", -1};
+  const int n = int(ps_.size());
+  for (int i = 0; i < n; ++i) {
+    const double c = ps_.cs[i];
+    const double sound = h / (c + ps_.v[i].norm());
+    const double visc = h / (c + 1.2 * (scene_.visc_alpha * c + scene_.visc_beta * ps_.mu_max[i]));
+    const double a = ps_.dv[i].norm();
+    const double acc = a > 0.0 ? std::sqrt(h / a) : std::numeric_limits<double>::infinity();
+    if (sound < best.dt) best = {sound, "sound", i};
+    if (visc < best.dt) best = {visc, "viscosity", i};
+    if (acc < best.dt) best = {acc, "acceleration", i};
+  }
+  best.dt *= scene_.cfl;
+  return best;
+}
+
+const StepLimit& Simulation::advance() {
+  limit_ = choose_dt();
+  const double dt = limit_.dt, hdt = 0.5 * dt;
+  const int n = int(ps_.size());
+  const bool axi = scene_.geometry == Geometry::axisymmetric;
+  vh_.resize(n);
+  rhoh_.resize(n);
+  eh_.resize(n);
+  Sh_.resize(n);
+  double t0 = now();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    vh_[i] = ps_.v[i] + hdt * ps_.dv[i];
+    rhoh_[i] = ps_.rho[i] + hdt * ps_.drho[i];
+    eh_[i] = ps_.e[i] + hdt * ps_.de[i];
+    Sh_[i] = ps_.S[i] + hdt * ps_.dS[i];
+    if (!ps_.fixed[i]) ps_.x[i] += dt * vh_[i];
+    if (axi && ps_.x[i][0] < 0.0) {  // a ring pushed through the axis comes out the other side
+      ps_.x[i][0] = -ps_.x[i][0];
+      vh_[i][0] = -vh_[i][0];
+    }
+    // predicted end-of-step state for the rate evaluation
+    ps_.v[i] = vh_[i] + hdt * ps_.dv[i];
+    ps_.rho[i] = rhoh_[i] + hdt * ps_.drho[i];
+    ps_.e[i] = eh_[i] + hdt * ps_.de[i];
+    ps_.S[i] = Sh_[i] + hdt * ps_.dS[i];
+  }
+  timers_.update += now() - t0;
+  t_ += dt;
+  evaluate();
+  t0 = now();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    ps_.v[i] = vh_[i] + hdt * ps_.dv[i];
+    ps_.rho[i] = rhoh_[i] + hdt * ps_.drho[i];
+    ps_.e[i] = eh_[i] + hdt * ps_.de[i];
+    ps_.S[i] = Sh_[i] + hdt * ps_.dS[i];
+    const BodyModel& bm = models_[ps_.body[i]];
+    if (bm.plastic && !(ps_.failed[i] && !bm.failed_keeps_deviatoric))
+      radial_return(ps_.S[i], ps_.plastic_strain[i], bm.G, bm.hardening);
+  }
+  update_material();
+  timers_.update += now() - t0;
+  if (contact_) damped_energy_ += dt * contact_->damping_power();
+  ++step_;
+  return limit_;
+}
+
+std::optional<Instability> Simulation::check() const {
+  const int n = int(ps_.size());
+  double cmax = 0.0;
+  for (const auto& m : models_) cmax = std::max(cmax, m.eos.c0 + std::sqrt(4.0 * m.G / (3.0 * m.rho0)));
+  const double vmax = 10.0 * (max_initial_speed_ + cmax);
+  for (int i = 0; i < n; ++i) {
+    const bool finite = std::isfinite(ps_.x[i][0]) && std::isfinite(ps_.x[i][1]) &&
+                        std::isfinite(ps_.v[i][0]) && std::isfinite(ps_.v[i][1]) &&
+                        std::isfinite(ps_.rho[i]) && std::isfinite(ps_.e[i]) &&
+                        std::isfinite(ps_.p[i]);
+    if (!finite) return Instability{step_, t_, i, "a field became NaN or infinite"};
+    if (!(ps_.rho[i] > 0.0)) return Instability{step_, t_, i, "density fell to zero or below"};
+    if (ps_.v[i].norm() > vmax)
+      return Instability{step_, t_, i, "speed exceeded 10x (impact speed + sound speed)"};
+  }
+  return std::nullopt;
+}
+
+Energies Simulation::energies() const {
+  Energies en;
+  const int n = int(ps_.size());
+  double ke = 0.0, ie = 0.0;
+#pragma omp parallel for reduction(+ : ke, ie) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    ke += 0.5 * ps_.m[i] * ps_.v[i].squaredNorm();
+    ie += ps_.m[i] * ps_.e[i];
+  }
+  en.kinetic = ke;
+  en.internal = ie;
+  if (contact_) en.contact = contact_->stored_energy();
+  en.damped = damped_energy_;
+  return en;
+}
+
+double Simulation::momentum_z() const {
+  double s = 0.0;
+  for (std::size_t i = 0; i < ps_.size(); ++i) s += ps_.m[i] * ps_.v[i][1];
+  return s;
+}
+
+double Simulation::abs_momentum_z() const {
+  double s = 0.0;
+  for (std::size_t i = 0; i < ps_.size(); ++i) s += std::abs(ps_.m[i] * ps_.v[i][1]);
+  return s;
+}
+
+}  // namespace csph

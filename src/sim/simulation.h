@@ -1,0 +1,121 @@
+// Simulation: a ParticleSet and the modules its scene asks for, advanced in time.
+//
+// The time integrator is a kick–drift–kick leapfrog (velocity Verlet) with one rate evaluation
+// per step: half kick of every evolved variable (v, ρ, e, S) with the old rates, drift of the
+// positions with the half-step velocity, a predicted end-of-step state, rates at that state,
+// then the second half kick. It is second order, time-reversible for the conservative part,
+// conserves linear momentum exactly (the pair forces are antisymmetric), and costs one pair
+// loop a step — the cheapest scheme with these properties, which matters when the paper's fixed
+// 1 ns step makes runs tens of thousands of steps long.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/particles.h"
+#include "material/eos_mie_gruneisen.h"
+#include "material/strength.h"
+#include "neighbor/cell_list.h"
+#include "physics/continuum.h"
+#include "scene/scene.h"
+
+namespace csph {
+
+class Contact;
+
+// Per-body material, ready for the loops.
+struct BodyModel {
+  MieGruneisen eos;
+  double G = 0.0, E = 0.0, rho0 = 0.0;
+  bool strength = true;  // deviatoric stress evolved
+  bool plastic = false;
+  PowerLawHardening hardening{0, 0, 1};
+  bool fracture = false;
+  double pmin = 0.0;
+  bool failed_keeps_deviatoric = false;
+  bool failed_keeps_tension = false;
+};
+
+struct StepLimit {
+  double dt = 0.0;
+  std::string reason;  // "fixed", "sound", "viscosity", "acceleration"
+  int particle = -1;   // the particle that sets it
+};
+
+struct Energies {
+  double kinetic = 0.0, internal = 0.0;
+  double contact = 0.0;  // stored in the penalty springs
+  double damped = 0.0;   // taken by the contact's rate (dashpot) term so far
+  double total() const { return kinetic + internal + contact + damped; }
+};
+
+struct Instability {
+  long step;
+  double time;
+  int particle;
+  std::string what;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SceneDesc scene);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const SceneDesc& scene() const { return scene_; }
+  const ParticleSet& particles() const { return ps_; }
+  ParticleSet& particles() { return ps_; }
+  const std::vector<BodyModel>& bodies() const { return models_; }
+  double time() const { return t_; }
+  long step() const { return step_; }
+  const StepLimit& last_limit() const { return limit_; }
+  const std::vector<std::string>& modules() const { return modules_; }
+  const Contact* contact() const { return contact_.get(); }
+  std::size_t neighbor_pairs() const { return nl_.pairs(); }
+
+  // Advances one step; returns the step's limit. Never throws on instability: call check().
+  const StepLimit& advance();
+  // First non-finite or runaway particle, if any.
+  std::optional<Instability> check() const;
+
+  Energies energies() const;
+  double momentum_z() const;      // Σ m v_z, kg·m/s
+  double abs_momentum_z() const;  // Σ |m v_z|
+
+  // Time spent in each phase since start, seconds (for benchmarks).
+  struct Timers {
+    double neighbors = 0, material = 0, continuum = 0, contact = 0, update = 0;
+  };
+  const Timers& timers() const { return timers_; }
+
+ private:
+  void evaluate();          // neighbours, material state, rates at the current state
+  void update_material();   // EOS (P, c) and fracture at the current state
+  StepLimit choose_dt() const;
+  void apply_boundary_conditions();
+
+  SceneDesc scene_;
+  ParticleSet ps_;
+  std::vector<BodyModel> models_;
+  std::vector<std::string> modules_;
+  ContinuumParams cprm_;
+  CellList cells_;
+  NeighborList nl_;
+  NeighborFilter filter_;
+  std::unique_ptr<Contact> contact_;
+  StepLimit limit_;
+  double t_ = 0.0;
+  long step_ = 0;
+  double max_initial_speed_ = 0.0;
+  double damped_energy_ = 0.0;
+  Timers timers_;
+  // half-step state
+  std::vector<Vec2> vh_;
+  std::vector<double> rhoh_, eh_;
+  std::vector<Sym4> Sh_;
+};
+
+}  // namespace csph

@@ -1,0 +1,31 @@
+# csph tests (Catch2 v2). Labels: "unit" (operators, laws), "case" (whole scenes at CI size),
+# "render" (off-screen frames), "long" (opt-in physics runs: ctest -L long).
+find_package(Catch2 REQUIRED)
+find_package(GSL REQUIRED)
+
+file(GLOB CSPH_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
+add_executable(csph_unit_tests main.cpp ${CSPH_UNIT_TESTS})
+target_link_libraries(csph_unit_tests PRIVATE csph_solver Catch2::Catch2 GSL::gsl)
+target_include_directories(csph_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+file(GLOB CSPH_CASE_TESTS CONFIGURE_DEPENDS cases/*.cpp)
+add_executable(csph_case_tests main.cpp ${CSPH_CASE_TESTS})
+target_link_libraries(csph_case_tests PRIVATE csph_solver Catch2::Catch2)
+target_include_directories(csph_case_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(csph_case_tests PRIVATE CSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_test(NAME unit COMMAND csph_unit_tests)
+set_tests_properties(unit PROPERTIES LABELS "unit")
+add_test(NAME cases COMMAND csph_case_tests "~[long]")
+set_tests_properties(cases PROPERTIES LABELS "case")
+add_test(NAME cases_long COMMAND csph_case_tests "[long]")
+set_tests_properties(cases_long PROPERTIES LABELS "long" DISABLED $<NOT:$<BOOL:${CSPH_LONG_TESTS}>>)
+
+# The command line: bad input is refused with exit code 2 and a message naming file and key.
+add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DCSPH=$<TARGET_FILE:csph> -DSRC=${PROJECT_SOURCE_DIR}
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
+set_tests_properties(cli PROPERTIES LABELS "cli")
+
+if(CSPH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
