@@ -3,7 +3,7 @@
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config
       libvtk9-dev libeigen3-dev libcli11-dev nlohmann-json3-dev catch2
-      libosmesa6-dev libgsl-dev libomp-dev ffmpeg)
+      libosmesa6-dev libgsl-dev libomp-dev ffmpeg fonts-dejavu-core)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

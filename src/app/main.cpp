@@ -8,6 +8,7 @@
 #include "run/driver.h"
 #include "scene/json_reader.h"
 #include "scene/scene.h"
+#include "sim/simulation.h"
 
 #ifdef CSPH_HAVE_RENDER
 #include "render/commands.h"
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       const csph::SceneDesc scene = csph::load_scene(scene_path, sets);
+      csph::Simulation sim(scene);  // lays out the particles: a refused scene writes nothing
       csph::prepare_output_dir(out_dir, overwrite);
       csph::RunOptions opt;
       opt.out_dir = out_dir;
@@ -72,7 +74,7 @@ int main(int argc, char** argv) {
       }
 #endif
       csph::install_interrupt_handlers();
-      const csph::RunResult r = csph::run_scene(scene, opt);
+      const csph::RunResult r = csph::run_scene(sim, opt);
 #ifdef CSPH_HAVE_RENDER
       if (sink) sink->finish();
 #endif

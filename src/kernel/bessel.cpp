@@ -50,16 +50,20 @@ const AsymCoefficients& asym() {
   static const AsymCoefficients a;
   return a;
 }
-double asymptotic_sum(int n, double t) {
+double asymptotic_sum(int n, double t, int terms) {
   const auto& c = asym().c[n];
-  double s = c[kAsymTerms];
-  for (int k = kAsymTerms - 1; k >= 0; --k) s = s * t + c[k];
+  double s = c[terms];
+  for (int k = terms - 1; k >= 0; --k) s = s * t + c[k];
   return s;
 }
 Scaled asymptotic(double x) {
+  // Fewer terms where fewer suffice: the k-th term is below |c_k| (8x)^{-k}, under 1e-13
+  // relative with these counts (checked against GSL in tests/unit/bessel_test.cpp).
+  const int terms = x > 2000.0 ? 4 : x > 400.0 ? 6 : x > 120.0 ? 9 : kAsymTerms;
   const double t = 0.125 / x;
-  const double s0 = asymptotic_sum(0, t);
-  return {s0 / std::sqrt(2.0 * M_PI * x), asymptotic_sum(1, t) / s0, asymptotic_sum(2, t) / s0};
+  const double s0 = asymptotic_sum(0, t, terms);
+  return {s0 / std::sqrt(2.0 * M_PI * x), asymptotic_sum(1, t, terms) / s0,
+          asymptotic_sum(2, t, terms) / s0};
 }
 
 struct Table {

@@ -10,6 +10,7 @@ namespace csph {
 void CellList::build(const std::vector<Vec2>& x, double radius) {
   const int n = int(x.size());
   radius_ = radius;
+  drift_ = 0.0;
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (int i = 0; i < n; ++i) {
     xmin = std::min(xmin, x[i][0]);
@@ -51,7 +52,7 @@ void CellList::for_each_candidate(const std::vector<Vec2>& x, int i, double radi
                                   Accept&& acc) const {
   const int c = cell_of_[i];
   const int cx = c % ncx_, cy = c / ncx_;
-  const int reach = std::max(1, int(std::ceil(std::sqrt(radius2) * inv_cell_ - 1e-12)));
+  const int reach = std::max(1, int(std::ceil((std::sqrt(radius2) + 2.0 * drift_) * inv_cell_ - 1e-12)));
   const Vec2 xi = x[i];
   for (int gy = std::max(0, cy - reach); gy <= std::min(ncy_ - 1, cy + reach); ++gy)
     for (int gx = std::max(0, cx - reach); gx <= std::min(ncx_ - 1, cx + reach); ++gx) {

@@ -25,6 +25,9 @@ class CellList {
  public:
   // Sorts the points into cells of size `radius`.
   void build(const std::vector<Vec2>& x, double radius);
+  // How far points may have moved since `build`, each (a Verlet skin): searches widen their
+  // reach over the cells by twice this, distance tests use the current positions.
+  void set_drift(double d) { drift_ = d; }
   // Every j with |x_i − x_j| < radius (and the filter), for every i.
   void neighbors(const std::vector<Vec2>& x, const std::vector<int>& body, NeighborFilter f,
                  NeighborList& out) const;
@@ -37,6 +40,7 @@ class CellList {
   template <class Accept>
   void for_each_candidate(const std::vector<Vec2>& x, int i, double radius2, Accept&& acc) const;
 
+  double drift_ = 0.0;
   double radius_ = 0.0, x0_ = 0.0, y0_ = 0.0, inv_cell_ = 0.0;
   int ncx_ = 0, ncy_ = 0;
   std::vector<int> cell_start_;  // size ncells + 1

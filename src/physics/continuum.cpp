@@ -25,6 +25,8 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
   const int n = int(ps.size());
   const double h = prm.h, alpha = prm.alpha, beta = prm.beta;
   const double eps_h2 = 0.01 * h * h;
+  const bool correct = prm.correct_gradient;
+  const double rc2 = kernel_support(prm) * kernel_support(prm);
 
   // σ/ρ² per particle (compression-positive), computed once.
   struct SigmaOverRho2 {
@@ -47,11 +49,17 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
     double ar = 0, az = 0, evis = 0, mumax = 0;
     double Lrr = 0, Lrz = 0, Lzr = 0, Lzz = 0, Ltt = 0;  // V_j-weighted: velocity gradient
     double Grr = 0, Grz = 0, Gzr = 0, Gzz = 0, Gtt = 0;  // m_j-weighted: energy equation
+    // Gradient correction: the raw operator applied to the local linear fields. For U^z:
+    // fields (r − r_i, z − z_i); for U^r: fields (r, z − z_i) (U^r = r is the ring-exact
+    // expansion); for the hoop rate: U^r = r. See ContinuumParams::correct_gradient.
+    double Zrr = 0, Zrz = 0, Zzr = 0, Zzz = 0;
+    double Rrr = 0, Rrz = 0, Rzr = 0, Rzz = 0, Nt = 0;
     for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
       const int j = nl.index[k];
       const double rj = ps.x[j][0];
       const double dr = ri - rj, dz = zi - ps.x[j][1];
       const double d2 = dr * dr + dz * dz;
+      if (d2 >= rc2) continue;  // the list carries a skin beyond the kernel's reach
       const PairKernel K = kernel.eval(ri, rj, d2);
       const double q1 = K.q1, qp = 0.5 * (1.0 + K.q2), qm = 0.5 * (1.0 - K.q2);
       const double a = ri - rj * q1;   // a_ij
@@ -87,7 +95,28 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
       const double gv = gm / ps.rho[j];
       Lrr += gv * Brr; Lrz += gv * Brz; Lzr += gv * Bzr; Lzz += gv * Bzz; Ltt += gv * Btt;
       Grr += gm * Brr; Grz += gm * Brz; Gzr += gm * Bzr; Gzz += gm * Bzz; Gtt += gm * Btt;
+      if (correct) {
+        Zrr += gv * dr * a; Zrz += gv * dr * dz; Zzr += gv * dz * a; Zzz += gv * dz * dz;
+        Rrr += gv * (ri * a - rj * (ri * q1 - rj * qp)); Rrz += gv * dz * (ri - rj * q1);
+        Rzr += gv * dz * (ri * q1 - rj * qp);            Rzz += gv * dz * dz * q1;
+        Nt += gv * rj * rj * qm;
+      }
       evis += gm * pi_ij * (uri * a - urj * b + uzij * dz);
+    }
+    if (correct) {
+      // (L_ar, L_az) ← (L_ar, L_az)·M_a⁻¹ for each velocity component a, so the gradient of any
+      // linear field is exact; skipped where a moment matrix is near-singular.
+      auto solve = [](double& lr, double& lz, double m00, double m01, double m10, double m11) {
+        const double det = m00 * m11 - m01 * m10;
+        const double tr = 0.5 * (m00 + m11);
+        if (!(tr > 0.0) || det < 0.05 * tr * tr) return;
+        const double r = (lr * m11 - lz * m10) / det, z = (lz * m00 - lr * m01) / det;
+        lr = r;
+        lz = z;
+      };
+      solve(Lrr, Lrz, Rrr, Rrz, Rzr, Rzz);
+      solve(Lzr, Lzz, Zrr, Zrz, Zzr, Zzz);
+      if (Nt > 0.05) Ltt /= Nt;
     }
     ps.dv[i] = Vec2(ar, az);
     ps.drho[i] = -rhoi * (Lrr + Lzz + Ltt);
@@ -101,8 +130,9 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
 }
 
 template <class Kernel>
-void density_loop(const ParticleSet& ps, const NeighborList& nl, const Kernel& kernel,
+void density_loop(const ParticleSet& ps, const NeighborList& nl, const Kernel& kernel, double rc,
                   std::vector<double>& out) {
+  const double rc2 = rc * rc;
   const int n = int(ps.size());
   out.assign(n, 0.0);
 #pragma omp parallel for schedule(static)
@@ -110,7 +140,8 @@ void density_loop(const ParticleSet& ps, const NeighborList& nl, const Kernel& k
     double s = 0.0;
     for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
       const int j = nl.index[k];
-      s += ps.m[j] * kernel.eval(ps.x[i][0], ps.x[j][0], (ps.x[i] - ps.x[j]).squaredNorm()).w;
+      const double d2 = (ps.x[i] - ps.x[j]).squaredNorm();
+      if (d2 < rc2) s += ps.m[j] * kernel.eval(ps.x[i][0], ps.x[j][0], d2).w;
     }
     // The spline's self term is not in the list (its gradient vanishes); add its value here.
     out[i] = s;
@@ -133,10 +164,10 @@ void continuum_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumPar
 void summation_density(const ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm,
                        std::vector<double>& rho_out) {
   if (prm.geometry == Geometry::axisymmetric) {
-    density_loop(ps, nl, GaussianRing{prm.h, prm.cutoff}, rho_out);
+    density_loop(ps, nl, GaussianRing{prm.h, prm.cutoff}, kernel_support(prm), rho_out);
   } else {
     const CubicSpline2D k{prm.h};
-    density_loop(ps, nl, PlaneSpline{k}, rho_out);
+    density_loop(ps, nl, PlaneSpline{k}, kernel_support(prm), rho_out);
     for (std::size_t i = 0; i < ps.size(); ++i) rho_out[i] += ps.m[i] * k.value(0.0);
   }
 }

@@ -22,6 +22,12 @@ struct ContinuumParams {
   double cutoff = 2.0;          // Gaussian cut-off in units of h (the spline's is 2)
   double alpha = 1.0, beta = 1.0;  // artificial viscosity
   bool energy = true;           // integrate the energy equation
+  // Velocity-gradient correction (kernel.gradient_correction): false = the paper's plain sums;
+  // true = each particle's in-plane gradient is multiplied by the inverse of its kernel moment
+  // matrix M_cb = Σ_j V_j g (x_c)_ij (a_ij, z_ij)_b (Randles & Libersky 1996), so linear
+  // velocity fields give exact strain rates at free surfaces and with a truncated kernel. The
+  // momentum and energy equations keep their conservative form.
+  bool correct_gradient = false;
 };
 
 // Evaluates the rates of every particle from the neighbour list (which holds, for the ring

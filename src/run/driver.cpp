@@ -154,28 +154,17 @@ void prepare_output_dir(const std::string& dir, bool overwrite) {
   fs::remove(probe, ec);
 }
 
-RunResult run_scene(const SceneDesc& scene, const RunOptions& opt) {
+RunResult run_scene(Simulation& sim, const RunOptions& opt) {
+  const SceneDesc& scene = sim.scene();
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   const fs::path dir(opt.out_dir);
-  Simulation sim(scene);
   const auto specs = registered_fields(sim);
-
-  // The scene's output.fields must name registered fields.
+  // output.fields names known fields (checked by the scene reader); those of modules this scene
+  // does not run are left out.
   std::vector<std::string> wanted = scene.output.fields;
-  for (const auto& w : wanted) {
-    bool ok = false;
-    std::string names;
-    for (const auto& s : specs) {
-      ok = ok || s.name == w;
-      names += (names.empty() ? "" : ", ") + s.name;
-    }
-    if (!ok)
-      throw SceneError(scene.file + ": output.fields: expected field names among " + names +
-                       ", got \"" + w + "\"");
-  }
   if (!wanted.empty())
     for (const auto& f : opt.frame_fields)
       if (std::find(wanted.begin(), wanted.end(), f) == wanted.end()) wanted.push_back(f);

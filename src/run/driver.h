@@ -35,7 +35,10 @@ struct RunResult {
 // Checks that `dir` may be written (empty, or `overwrite`); creates it. Throws IoError.
 void prepare_output_dir(const std::string& dir, bool overwrite);
 
-RunResult run_scene(const SceneDesc& scene, const RunOptions& opt);
+class Simulation;
+// Runs a constructed simulation (construction validates the particle layout, so do it before
+// creating the output directory: a refused scene writes nothing).
+RunResult run_scene(Simulation& sim, const RunOptions& opt);
 
 // Installs SIGINT/SIGTERM handlers that ask the running loop to stop after the current step.
 void install_interrupt_handlers();

@@ -93,8 +93,8 @@ ParticleSet build_particles(const SceneDesc& sc) {
         }
     } else {
       const Rect r = rect_of(s, sc.geometry);
-      const int nx = std::max(1, int(std::lround((r.x1 - r.x0) / d0)));
-      const int ny = std::max(1, int(std::lround((r.y1 - r.y0) / d0)));
+      const int nx = int(std::lround((r.x1 - r.x0) / d0));
+      const int ny = int(std::lround((r.y1 - r.y0) / d0));
       const double dx = (r.x1 - r.x0) / nx, dy = (r.y1 - r.y0) / ny;
       for (int k = 0; k < ny; ++k)
         for (int i = 0; i < nx; ++i)

@@ -41,6 +41,10 @@ std::string JsonNode::sub(const std::string& key) const {
 
 void JsonNode::fail(const std::string& key, const std::string& expected, const json* got) const {
   const std::string where = key.empty() ? (path_.empty() ? "(top level)" : path_) : sub(key);
+  if (!got && !key.empty() && j_->is_object()) {
+    const auto it = j_->find(key);
+    if (it != j_->end()) got = &*it;  // show the value that was refused
+  }
   throw SceneError(r_->file_ + ": " + where + ": expected " + expected + ", got " + show(got));
 }
 
@@ -284,6 +288,11 @@ json parse_json_text(const std::string& text, const std::string& file) {
     if (pos != std::string::npos) what = what.substr(pos);
     throw SceneError(file + ":" + std::to_string(line) + ":" + std::to_string(col) +
                      ": expected valid JSON, got a " + what);
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    throw SceneError(file + ": expected valid JSON with finite numbers, got a " + what);
   }
 }
 

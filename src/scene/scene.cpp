@@ -1,6 +1,7 @@
 // Scene file → SceneDesc, strictly (every key read, every value checked; see docs/scene.md).
 #include "scene/scene.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -110,6 +111,8 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
       throw SceneError(file + ": kernel.type: expected \"gaussian_ring\" for axisymmetric geometry, got \"" +
                        sc.kernel + "\"");
     sc.kernel_cutoff = kn ? kn->number("cutoff", 2.0, Bounds::range(1.5, 5.0)) : 2.0;
+    sc.gradient_correction =
+        kn ? kn->string("gradient_correction", "none", {"none", "normalized"}) : "none";
   }
 
   const JsonNode time = root.at("time");
@@ -214,6 +217,17 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
       out.number("history_interval_s", sc.end_s / 1000.0, Bounds::positive(kHuge));
   sc.output.frame_interval_s = out.number("frame_interval_s", sc.end_s / 20.0, Bounds::positive(kHuge));
   sc.output.fields = out.strings("fields", std::vector<std::string>{});
+  for (const auto& f : sc.output.fields) {
+    static const std::vector<std::string> known{
+        "velocity", "pressure", "stress", "density", "internal_energy", "smoothing_length", "mass",
+        "sound_speed", "von_mises_stress", "plastic_strain", "failed", "boundary", "colour", "normal",
+        "contact_force", "penetration"};
+    if (std::find(known.begin(), known.end(), f) == known.end()) {
+      std::string names;
+      for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw SceneError(file + ": output.fields: expected field names among " + names + ", got \"" + f + "\"");
+    }
+  }
   sc.output.checkpoint_every_steps = out.integer("checkpoint_every_steps", 0, 0, 1L << 40);
   if (auto r = out.child("render")) {
     RenderRequest& rq = sc.output.render;

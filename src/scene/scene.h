@@ -108,6 +108,7 @@ struct SceneDesc {
   // kernel
   std::string kernel = "gaussian_ring";  // axisymmetric default; plane strain: "cubic_spline"
   double kernel_cutoff = 2.0;             // Gaussian cut-off radius in units of h
+  std::string gradient_correction = "none";  // "none" (paper) | "normalized" (see continuum.h)
 
   // time
   double end_s = 0.0;

@@ -53,13 +53,16 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   cprm_.alpha = scene_.visc_alpha;
   cprm_.beta = scene_.visc_beta;
   cprm_.energy = true;
+  cprm_.correct_gradient = scene_.gradient_correction == "normalized";
 
   const bool axi = scene_.geometry == Geometry::axisymmetric;
   filter_.include_self = axi;  // the ring kernel's self term (see continuum.h)
   const bool multi = scene_.bodies.size() > 1;
   filter_.same_body_only = scene_.contact.method != "rsph";
+  skin_ = 0.1 * scene_.h;
 
   modules_.push_back(axi ? "continuum_ring_kernel" : "continuum_cubic_spline");
+  if (cprm_.correct_gradient) modules_.push_back("gradient_correction");
   modules_.push_back("eos_mie_gruneisen");
   if (any_strength) modules_.push_back("elasticity_jaumann");
   if (any_plastic) modules_.push_back("plasticity_von_mises");
@@ -78,7 +81,7 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
 
   // Paper Eq. 13: m_i = V_i Σ_j ρ_j W_ij V_j (the kernel-smoothed density times the volume).
   if (scene_.mass == "eq13") {
-    cells_.build(ps_.x, kernel_support(cprm_));
+    cells_.build(ps_.x, kernel_support(cprm_) + skin_);
     cells_.neighbors(ps_.x, ps_.body, filter_, nl_);
     std::vector<double> vol(ps_.size()), smooth;
     ParticleSet tmp = ps_;
@@ -115,8 +118,21 @@ void Simulation::update_material() {
 
 void Simulation::evaluate() {
   double t0 = now();
-  cells_.build(ps_.x, kernel_support(cprm_));
-  cells_.neighbors(ps_.x, ps_.body, filter_, nl_);
+  // Rebuild the neighbour list only when some particle has moved half the skin since the last
+  // build (then no pair within the kernel's reach can be missing from the list).
+  double drift2 = x_at_build_.size() == ps_.size() ? 0.0 : 1e300;
+  if (drift2 == 0.0) {
+    const int n = int(ps_.size());
+#pragma omp parallel for reduction(max : drift2) schedule(static)
+    for (int i = 0; i < n; ++i) drift2 = std::max(drift2, (ps_.x[i] - x_at_build_[i]).squaredNorm());
+  }
+  if (drift2 > 0.25 * skin_ * skin_) {
+    cells_.build(ps_.x, kernel_support(cprm_) + skin_);
+    cells_.neighbors(ps_.x, ps_.body, filter_, nl_);
+    x_at_build_ = ps_.x;
+    drift2 = 0.0;
+  }
+  cells_.set_drift(std::sqrt(drift2));
   double t1 = now();
   timers_.neighbors += t1 - t0;
   update_material();

@@ -105,6 +105,8 @@ class Simulation {
   CellList cells_;
   NeighborList nl_;
   NeighborFilter filter_;
+  double skin_ = 0.0;              // Verlet skin of the neighbour list, m
+  std::vector<Vec2> x_at_build_;   // positions when the list was built
   std::unique_ptr<Contact> contact_;
   StepLimit limit_;
   double t_ = 0.0;

@@ -1,1 +1,82 @@
-message(STATUS "cli tests: placeholder")
+# CLI checks: every bad scene in bad/ exits 2 with a message naming the file, the key path and
+# what was expected, and writes nothing. Each bad/*.json starts with a line
+#   // expect: <text the error message must contain>
+# which is stripped before the file is handed to csph (JSON has no comments).
+# Run by ctest as: cmake -DCSPH=… -DSRC=… -DWORK=… -P cli_tests.cmake
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+file(GLOB cases ${SRC}/tests/cli/bad/*.json)
+set(failures 0)
+set(count 0)
+
+function(check_refused name scene_file expect extra_args)
+  set(out ${WORK}/out_${name})
+  execute_process(COMMAND ${CSPH} run ${scene_file} --out ${out} --quiet ${extra_args}
+                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE sout)
+  set(ok TRUE)
+  if(NOT rc EQUAL 2)
+    message(SEND_ERROR "${name}: expected exit code 2, got '${rc}'\n${err}")
+    set(ok FALSE)
+  endif()
+  string(FIND "${err}" "${expect}" pos)
+  if(pos EQUAL -1)
+    message(SEND_ERROR "${name}: message lacks '${expect}':\n${err}")
+    set(ok FALSE)
+  endif()
+  get_filename_component(fname ${scene_file} NAME)
+  string(FIND "${err}" "${fname}" fpos)
+  if(fpos EQUAL -1)
+    message(SEND_ERROR "${name}: message does not name the file ${fname}:\n${err}")
+    set(ok FALSE)
+  endif()
+  if(EXISTS ${out})
+    message(SEND_ERROR "${name}: wrote ${out} although the scene was refused")
+    set(ok FALSE)
+  endif()
+  if(ok)
+    message(STATUS "ok   ${name}: ${err}")
+  endif()
+endfunction()
+
+foreach(case ${cases})
+  get_filename_component(name ${case} NAME_WE)
+  file(READ ${case} text)
+  string(REGEX MATCH "^// expect: ([^\n]*)\n" _ "${text}")
+  set(expect "${CMAKE_MATCH_1}")
+  string(REGEX REPLACE "^//[^\n]*\n" "" body "${text}")
+  set(scene ${WORK}/${name}.json)
+  file(WRITE ${scene} "${body}")
+  # max_steps guards the suite's time should a bad scene ever be accepted by mistake.
+  check_refused(${name} ${scene} "${expect}" "--set;time.max_steps=2")
+  math(EXPR count "${count} + 1")
+endforeach()
+
+# A missing file, and --set to a key the program does not know.
+check_refused(missing_file ${WORK}/no_such_scene.json "no such file" "")
+check_refused(set_unknown_key ${SRC}/configs/rod_impact.json "resolution.hh" "--set;resolution.hh=1")
+check_refused(set_bad_json ${SRC}/configs/rod_impact.json "expected a JSON value" "--set;contact.method=csph")
+check_refused(set_bad_index ${SRC}/configs/rod_impact.json "bodies.7" "--set;bodies.7.velocity=[0,1]")
+math(EXPR count "${count} + 4")
+
+# A non-empty output directory is refused without --overwrite (exit 4, nothing replaced).
+file(MAKE_DIRECTORY ${WORK}/nonempty)
+file(WRITE ${WORK}/nonempty/mine.txt "user data")
+execute_process(COMMAND ${CSPH} run ${SRC}/configs/rod_impact.json --out ${WORK}/nonempty --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT EXISTS ${WORK}/nonempty/mine.txt)
+  message(SEND_ERROR "non-empty output directory: expected a refusal, got rc=${rc}: ${err}")
+endif()
+string(FIND "${err}" "--overwrite" pos)
+if(pos EQUAL -1)
+  message(SEND_ERROR "non-empty output directory: message should mention --overwrite: ${err}")
+endif()
+
+# --help explains every option.
+execute_process(COMMAND ${CSPH} run --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
+foreach(opt --out --set --quiet --overwrite)
+  string(FIND "${help}" "${opt}" pos)
+  if(pos EQUAL -1)
+    message(SEND_ERROR "csph run --help does not mention ${opt}")
+  endif()
+endforeach()
+message(STATUS "cli: ${count} refused-input cases checked")

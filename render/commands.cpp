@@ -1,0 +1,219 @@
+// CLI11 definitions of `csph render`, `csph compare` and `csph plot` (help texts, option
+// parsing, error reporting); the work is done by the functions of tools.h.
+#include "render/commands.h"
+
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "render/tools.h"
+
+namespace csph::render {
+
+namespace {
+
+// Runs a command body, turning any failure into a message and exit status 2 (bad input, as
+// for `csph run`).
+template <class Body>
+void guarded(const char* command, Body body) {
+  try {
+    body();
+  } catch (const CLI::Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "csph " << command << ": error: " << e.what() << '\n';
+    throw CLI::RuntimeError(2);
+  }
+}
+
+// Parses "WxH" (16..8192 pixels each way).
+std::pair<int, int> parse_size(const std::string& text) {
+  const auto x = text.find_first_of("xX");
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 5 &&
+           std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (x == std::string::npos || !digits(text.substr(0, x)) || !digits(text.substr(x + 1)))
+    throw std::runtime_error("--size must look like 1280x720, got '" + text + "'");
+  const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw std::runtime_error("--size " + text + " is outside 16..8192 pixels");
+  return {w, h};
+}
+
+constexpr const char* kFieldHelp =
+    "Field specs: a scalar field by name (pressure, density, plastic_strain, failed, …); a vector "
+    "field's magnitude (velocity) or one component by name or index (velocity.z, velocity.1; "
+    "without stored names the components are r,z,theta for axisymmetric runs and x,y,z for plane "
+    "strain); stress alone gives its von Mises equivalent, stress.zz one component (rr,zz,rz,tt "
+    "or xx,yy,xy,zz).";
+
+void add_render(CLI::App& app) {
+  struct State {
+    RerenderOptions options;
+    std::vector<double> range;
+    std::string size = "1280x720";
+    bool no_mirror = false;
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Re-render the PNG frames of a finished run (and movies) from DIR/frames.pvd");
+  cmd->add_option("DIR", st->options.dir, "Output directory of a run (holds frames.pvd, vtp/, scene.json)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option(
+         "-f,--field", st->options.fields,
+         "Field to render; repeat for more (default: pressure, plastic_strain and failed, those the run has)")
+      ->allow_extra_args(false)
+      ->type_name("F");
+  cmd->add_option("--range", st->range,
+                  "Colour range MIN MAX in the field's SI unit (Pa, m/s, …) for every frame; default: "
+                  "min/max over the whole run")
+      ->expected(2)
+      ->type_name("MIN MAX");
+  cmd->add_option("--size", st->size, "Frame size in pixels")->type_name("WxH")->capture_default_str();
+  cmd->add_flag("--movie", st->options.movie,
+                "Also assemble DIR/movie_<field>.mp4 with ffmpeg (libx264, yuv420p)");
+  cmd->add_flag("--gif", st->options.gif, "Also assemble DIR/movie_<field>.gif with ffmpeg");
+  cmd->add_option("--fps", st->options.fps, "Frames per second of the movies")
+      ->check(CLI::Range(1, 240))
+      ->capture_default_str();
+  cmd->add_flag("--no-mirror", st->no_mirror, "Draw axisymmetric runs as the half plane r >= 0 only");
+  cmd->footer(
+      std::string(
+          "Writes DIR/png/<field>_<NNNNN>.png for every frame listed in DIR/frames.pvd (NNNNN = frame "
+          "index), replacing frames drawn during the run. All frames share one colour range per field and "
+          "one camera region that holds the bodies throughout, so a movie does not flicker or jump. "
+          "Axisymmetric runs are mirrored about the axis to show the full cross-section.\n") +
+      kFieldHelp +
+      "\nIf ffmpeg is not on PATH, --movie/--gif print a warning, keep the PNGs and exit 0.\n"
+      "Example: csph render runs/rod_impact --field pressure --field velocity.z --movie");
+  cmd->callback([st] {
+    guarded("render", [&] {
+      RerenderOptions o = st->options;
+      if (o.fields.size() > 1 && !st->range.empty())
+        throw std::runtime_error("--range applies to one field: give a single --field with it");
+      if (!st->range.empty()) o.range = Range{st->range[0], st->range[1]};
+      std::tie(o.width, o.height) = parse_size(st->size);
+      o.mirror_axis = !st->no_mirror;
+      rerender_run(o);
+    });
+  });
+}
+
+void add_compare(CLI::App& app) {
+  struct State {
+    CompareOptions options;
+    std::string time;
+    std::string experiment, profile;
+    bool no_mirror = false;
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd =
+      app.add_subcommand("compare", "Draw several runs side by side at one time, scale and colour range");
+  cmd->add_option("DIRS", st->options.dirs,
+                  "Output directories of the runs (two or more; one is enough with --experiment)")
+      ->required()
+      ->check(CLI::ExistingDirectory)
+      ->type_name("DIR_A DIR_B [DIR_C…]");
+  cmd->add_option("-t,--time", st->time,
+                  "Simulated time to show, in s unless a unit follows: 6.1e-6, 6.1us, 0.5ms")
+      ->required()
+      ->type_name("T");
+  cmd->add_option("-f,--field", st->options.field, "Field to colour the particles by")
+      ->required()
+      ->type_name("F");
+  cmd->add_option("-o,--out", st->options.out, "Figure to write (PNG)")->required()->type_name("FIG.png");
+  auto* exp = cmd->add_option("--experiment", st->experiment,
+                              "Photograph (PNG or JPEG) added as the last panel, at the same scale")
+                  ->check(CLI::ExistingFile)
+                  ->type_name("PHOTO.png");
+  auto* scale = cmd->add_option("--scale", st->options.mm_per_px, "Scale of the photograph, mm per pixel")
+                    ->check(CLI::PositiveNumber)
+                    ->type_name("MM_PER_PX");
+  exp->needs(scale);
+  scale->needs(exp);
+  cmd->add_option("--profile", st->profile,
+                  "Digitised shape overlaid on the simulated panels: CSV with header r_mm,z_mm")
+      ->check(CLI::ExistingFile)
+      ->type_name("SHAPE.csv");
+  cmd->add_option("--panel-height", st->options.panel_height, "Height of the figure in pixels")
+      ->capture_default_str();
+  cmd->add_flag("--no-mirror", st->no_mirror, "Draw axisymmetric runs as the half plane r >= 0 only");
+  cmd->footer(
+      std::string(
+          "Each run shows its frame nearest T (the command refuses a run with no frame within half its "
+          "output interval of T) and is labelled with its name (\"name\" in DIR/scene.json, else the "
+          "directory name). The colour range spans the field over all panels; the region holds all "
+          "bodies. Runs of different geometries (axisymmetric, plane_strain) are refused. The photograph "
+          "is centred in its panel at MM_PER_PX; the profile is mirrored like the particles.\n") +
+      kFieldHelp +
+      "\nExample: csph compare runs/fine runs/coarse --time 6.1us --field pressure --out cmp.png");
+  cmd->callback([st] {
+    guarded("compare", [&] {
+      CompareOptions o = st->options;
+      o.time_s = parse_time(st->time);
+      if (!st->experiment.empty()) o.experiment = st->experiment;
+      if (!st->profile.empty()) o.profile = st->profile;
+      o.mirror_axis = !st->no_mirror;
+      compare_runs(o);
+    });
+  });
+}
+
+void add_plot(CLI::App& app) {
+  struct State {
+    PlotOptions options;
+    std::string size = "1280x720";
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd = app.add_subcommand("plot", "Plot columns of DIR/history.csv against time (PNG)");
+  cmd->add_option("DIR", st->options.dir, "Output directory of a run (holds history.csv)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("-y,--y", st->options.y, "Column to plot; repeat for more (at most two different units)")
+      ->required()
+      ->allow_extra_args(false)
+      ->type_name("COLUMN");
+  cmd->add_option("-x,--x", st->options.x, "Column for the horizontal axis")
+      ->capture_default_str()
+      ->type_name("COLUMN");
+  cmd->add_option("--theory", st->options.theory, "Overlay a closed-form solution: rod1d")
+      ->check(CLI::IsMember({"rod1d"}))
+      ->type_name("NAME");
+  cmd->add_option("-o,--out", st->options.out, "Figure to write (default DIR/plot_<first column>.png)")
+      ->type_name("FIG.png");
+  cmd->add_option("--size", st->size, "Figure size in pixels")->type_name("WxH")->capture_default_str();
+  cmd->footer(
+      "Units come from the column names: _mps m/s, _Pa (plotted in MPa), _N, _J, _s (plotted in µs). "
+      "Time columns are in seconds and plotted in µs.\n"
+      "--theory rod1d overlays the 1D elastic-wave solution of two equal rods in symmetric impact at a "
+      "rod's mid-length, for columns probe.<name>.vz_mps and probe.<name>.stress_zz_Pa of a probe whose "
+      "\"body\" is one of the rods (probes[k].body in DIR/scene.json; the probe should sit at mid-length). "
+      "From DIR/scene.json: "
+      "L = bodies[k].shape.length, c = sqrt(E/rho0) from materials[bodies[k].material] (youngs_modulus, "
+      "density), v = |bodies[0].velocity[1]|. Velocity: +v (the body's initial direction) until L/(2c), 0 "
+      "until 3L/(2c), then -v. Axial stress: 0, then -rho0*c*v between L/(2c) and 3L/(2c), then 0.\n"
+      "Impact is taken to start at t = 0.\n"
+      "Example: csph plot runs/rod_impact --y probe.left_mid.vz_mps --y probe.right_mid.vz_mps --theory "
+      "rod1d");
+  cmd->callback([st] {
+    guarded("plot", [&] {
+      PlotOptions o = st->options;
+      std::tie(o.width, o.height) = parse_size(st->size);
+      plot_history(o);
+    });
+  });
+}
+
+}  // namespace
+
+void add_commands(CLI::App& app) {
+  add_render(app);
+  add_compare(app);
+  add_plot(app);
+}
+
+}  // namespace csph::render

@@ -1,0 +1,551 @@
+// FrameRenderer: VTK pipeline for particle frames and side-by-side figures (discs drawn as
+// point-Gaussian imposters with a hard-edged splat shader, parallel projection, 2D overlays).
+#include "render/frame_renderer.h"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCoordinate.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageActor.h>
+#include <vtkImageData.h>
+#include <vtkImageMapper3D.h>
+#include <vtkImageReader2.h>
+#include <vtkImageReader2Factory.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkVariant.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "render/colormap.h"
+#include "render/offscreen_window.h"
+#include "render/text_style.h"
+
+namespace csph::render {
+
+namespace {
+
+// Fragment code for a hard-edged disc of radius 1 (in units of the splat scale).
+constexpr const char* kDiscShader =
+    "//VTK::Color::Impl\n"
+    "  if (dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy) > 1.0) { discard; }\n";
+
+// Fragment code for an open circle: a dark ring around a white disc (failed particles).
+constexpr const char* kRingShader =
+    "//VTK::Color::Impl\n"
+    "  float csphDist = length(offsetVCVSOutput.xy);\n"
+    "  if (csphDist > 1.0) { discard; }\n"
+    "  ambientColor = csphDist > 0.55 ? vec3(0.08, 0.08, 0.08) : vec3(1.0, 1.0, 1.0);\n"
+    "  diffuseColor = vec3(0.0);\n";
+
+// Discs are drawn with a diameter of √2 × spacing: on a square lattice that closes the gaps
+// between neighbours, so a body reads as a continuum rather than a dot pattern.
+constexpr double kDiscDiameterPerSpacing = 1.41421356;
+// Failed particles are never drawn smaller than this (pixels), so they stay visible.
+constexpr double kMinFailedDiameterPx = 8.0;
+
+// Depths of the world-space layers (camera on +z looking down -z).
+constexpr double kAxisZ = -0.01;
+constexpr double kFailedZ = 0.001;
+constexpr double kProfileZ = 0.01;
+
+// Text anchored in viewport pixels.
+void place_text(vtkTextActor* t, double x, double y) {
+  t->GetPositionCoordinate()->SetCoordinateSystemToViewport();
+  t->GetPositionCoordinate()->SetValue(x, y);
+}
+
+// Largest 1, 2 or 5 × 10^k not above `target` (target > 0).
+double nice_length(double target) {
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= target) return m * p;
+  return p;
+}
+
+std::string format_mm(double mm) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g mm", mm);
+  return buf;
+}
+
+std::string format_time_us(double t_s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "t = %.2f \xC2\xB5s", t_s * 1e6);
+  return buf;
+}
+
+// Discs of one style (coloured by scalar, or open circles), fed from plain arrays.
+struct DiscLayer {
+  vtkNew<vtkPolyData> poly;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkFloatArray> coords;
+  vtkNew<vtkFloatArray> radius;
+  vtkNew<vtkFloatArray> value;
+  vtkNew<vtkPointGaussianMapper> mapper;
+  vtkNew<vtkActor> actor;
+  std::size_t count = 0;
+
+  void init(const char* shader, vtkLookupTable* lut) {
+    coords->SetNumberOfComponents(3);
+    points->SetData(coords);
+    poly->SetPoints(points);
+    radius->SetName("radius");
+    poly->GetPointData()->AddArray(radius);
+    mapper->SetInputData(poly);
+    mapper->SetScaleArray("radius");
+    mapper->SetScaleFactor(1.0);
+    mapper->SetSplatShaderCode(shader);
+    mapper->SetTriangleScale(1.0);
+    mapper->SetEmissive(0);
+    if (lut) {
+      value->SetName("value");
+      poly->GetPointData()->SetScalars(value);
+      mapper->SetLookupTable(lut);
+      mapper->UseLookupTableScalarRangeOn();
+      mapper->SetScalarModeToUsePointData();
+      mapper->SetColorModeToMapScalars();
+      mapper->ScalarVisibilityOn();
+    } else {
+      mapper->ScalarVisibilityOff();
+    }
+    actor->SetMapper(mapper);
+    actor->GetProperty()->LightingOff();
+    actor->GetProperty()->SetAmbient(1.0);
+    actor->GetProperty()->SetDiffuse(0.0);
+    actor->GetProperty()->SetSpecular(0.0);
+    actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  }
+
+  void resize(std::size_t n) {
+    count = n;
+    coords->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    radius->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    if (poly->GetPointData()->GetScalars()) value->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  }
+
+  void set(std::size_t i, double x, double y, double z, double r, double v) {
+    float* c = coords->GetPointer(3 * static_cast<vtkIdType>(i));
+    c[0] = static_cast<float>(x);
+    c[1] = static_cast<float>(y);
+    c[2] = static_cast<float>(z);
+    radius->SetValue(static_cast<vtkIdType>(i), static_cast<float>(r));
+    if (poly->GetPointData()->GetScalars()) value->SetValue(static_cast<vtkIdType>(i), static_cast<float>(v));
+  }
+
+  void commit() {
+    coords->Modified();
+    radius->Modified();
+    value->Modified();
+    points->Modified();
+    poly->Modified();
+    actor->SetVisibility(count > 0);
+  }
+};
+
+// Parallel camera showing `view` inside a panel of pw × ph pixels, leaving `top` and
+// `bottom` pixels for annotations. Returns the scale in metres per pixel.
+double set_camera(vtkRenderer* ren, const Region& view, int pw, int ph, int top, int bottom) {
+  const int usable_h = std::max(1, ph - top - bottom);
+  const double w = std::max(view[1] - view[0], 1e-12);
+  const double h = std::max(view[3] - view[2], 1e-12);
+  const double mpp = std::max(w / std::max(1, pw), h / usable_h);
+  const double cx = 0.5 * (view[0] + view[1]);
+  const double cy = 0.5 * (view[2] + view[3]) + 0.5 * (top - bottom) * mpp;
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->ParallelProjectionOn();
+  cam->SetFocalPoint(cx, cy, 0.0);
+  cam->SetPosition(cx, cy, 1.0);
+  cam->SetViewUp(0.0, 1.0, 0.0);
+  cam->SetParallelScale(0.5 * mpp * ph);
+  cam->SetClippingRange(0.5, 1.5);
+  return mpp;
+}
+
+// What every panel has: a renderer, a title at the top and a length scale bar.
+struct PanelBase {
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkTextActor> label;
+  vtkNew<vtkPolyData> scale_poly;
+  vtkNew<vtkPolyDataMapper2D> scale_mapper;
+  vtkNew<vtkActor2D> scale_actor;
+  vtkNew<vtkTextActor> scale_text;
+
+  PanelBase() {
+    ren->SetBackground(1.0, 1.0, 1.0);
+    ren->AddActor2D(label);
+    vtkNew<vtkCoordinate> viewport_coords;
+    viewport_coords->SetCoordinateSystemToViewport();
+    scale_mapper->SetTransformCoordinate(viewport_coords);
+    scale_mapper->SetInputData(scale_poly);
+    scale_actor->SetMapper(scale_mapper);
+    scale_actor->GetProperty()->SetColor(0.0, 0.0, 0.0);
+    scale_actor->GetProperty()->SetLineWidth(2.0);
+    ren->AddActor2D(scale_actor);
+    ren->AddActor2D(scale_text);
+  }
+
+  // Title at the top centre, scale bar at the bottom left.
+  void annotate(const std::string& title, int pw, int ph, int font, double mpp) {
+    label->SetInput(title.c_str());
+    style_text(label->GetTextProperty(), font, true);
+    label->GetTextProperty()->SetJustificationToCentered();
+    label->GetTextProperty()->SetVerticalJustificationToTop();
+    place_text(label, 0.5 * pw, ph - 0.3 * font);
+    label->SetVisibility(!title.empty());
+
+    const double len_mm = nice_length(0.22 * pw * mpp * 1e3);
+    const double len_px = len_mm * 1e-3 / mpp;
+    const double x0 = 0.6 * font, y0 = 0.8 * font, tick = 0.35 * font;
+    vtkNew<vtkPoints> pts;
+    pts->InsertNextPoint(x0, y0, 0);
+    pts->InsertNextPoint(x0 + len_px, y0, 0);
+    pts->InsertNextPoint(x0, y0 - tick, 0);
+    pts->InsertNextPoint(x0, y0 + tick, 0);
+    pts->InsertNextPoint(x0 + len_px, y0 - tick, 0);
+    pts->InsertNextPoint(x0 + len_px, y0 + tick, 0);
+    vtkNew<vtkCellArray> lines;
+    for (vtkIdType k = 0; k < 6; k += 2) {
+      const vtkIdType ids[2] = {k, k + 1};
+      lines->InsertNextCell(2, ids);
+    }
+    scale_poly->SetPoints(pts);
+    scale_poly->SetLines(lines);
+    scale_text->SetInput(format_mm(len_mm).c_str());
+    style_text(scale_text->GetTextProperty(), static_cast<int>(0.85 * font), false);
+    scale_text->GetTextProperty()->SetJustificationToLeft();
+    scale_text->GetTextProperty()->SetVerticalJustificationToBottom();
+    place_text(scale_text, x0, y0 + 1.2 * tick);
+  }
+};
+
+// A simulated panel: particles, mirrored copy, failed open circles, axis, profile, time.
+struct ParticlePanel : PanelBase {
+  DiscLayer intact;
+  DiscLayer failed;
+  vtkNew<vtkPolyData> axis_poly;
+  vtkNew<vtkPolyDataMapper> axis_mapper;
+  vtkNew<vtkActor> axis_actor;
+  vtkNew<vtkPolyData> profile_poly;
+  vtkNew<vtkPolyDataMapper> profile_mapper;
+  vtkNew<vtkActor> profile_actor;
+  vtkNew<vtkTextActor> time_text;
+  vtkNew<vtkTextActor> failed_text;
+
+  explicit ParticlePanel(vtkLookupTable* lut) {
+    intact.init(kDiscShader, lut);
+    failed.init(kRingShader, nullptr);
+    ren->AddActor(intact.actor);
+    ren->AddActor(failed.actor);
+    axis_mapper->SetInputData(axis_poly);
+    axis_actor->SetMapper(axis_mapper);
+    axis_actor->GetProperty()->LightingOff();
+    axis_actor->GetProperty()->SetColor(0.55, 0.55, 0.55);
+    axis_actor->GetProperty()->SetLineWidth(1.0);
+    ren->AddActor(axis_actor);
+    profile_mapper->SetInputData(profile_poly);
+    profile_mapper->ScalarVisibilityOff();
+    profile_actor->SetMapper(profile_mapper);
+    profile_actor->GetProperty()->LightingOff();
+    profile_actor->GetProperty()->SetColor(0.0, 0.0, 0.0);
+    profile_actor->GetProperty()->SetLineWidth(2.5);
+    ren->AddActor(profile_actor);
+    ren->AddActor2D(time_text);
+    ren->AddActor2D(failed_text);
+  }
+
+  void update(const Panel& panel, const ScalarField& field, const FrameSpec& spec, double display_scale,
+              int pw, int ph, int font) {
+    const Snapshot& s = *panel.snapshot;
+    const bool mirror = mirrored(s, spec);
+    const double mpp =
+        set_camera(ren, spec.view, pw, ph, static_cast<int>(2.6 * font), static_cast<int>(2.4 * font));
+    const std::vector<char> mask = field.is_flag ? std::vector<char>(s.size(), 0) : failed_mask(s);
+    const std::size_t n_failed = static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1));
+    const std::size_t copies = mirror ? 2 : 1;
+    intact.resize((s.size() - n_failed) * copies);
+    failed.resize(n_failed * copies);
+    std::size_t ki = 0, kf = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const double d = i < s.spacing.size() ? s.spacing[i] : 0.0;
+      const double r = 0.5 * kDiscDiameterPerSpacing * d;
+      double v = field.values[i];
+      if (field.is_flag)
+        v = v > 0.5 ? 1.0 : 0.0;
+      else
+        v *= display_scale;
+      for (std::size_t c = 0; c < copies; ++c) {
+        const double x = c == 0 ? s.x[i] : -s.x[i];
+        if (mask[i])
+          failed.set(kf++, x, s.y[i], kFailedZ, std::max(r, 0.5 * kMinFailedDiameterPx * mpp), 0.0);
+        else
+          intact.set(ki++, x, s.y[i], 0.0, r, v);
+      }
+    }
+    intact.commit();
+    failed.commit();
+
+    annotate(panel.label, pw, ph, font, mpp);
+    update_axis(mirror, spec.view[2], spec.view[3]);
+    update_profile(panel.profile, mirror);
+
+    time_text->SetInput(format_time_us(s.time_s).c_str());
+    style_text(time_text->GetTextProperty(), font, false);
+    time_text->GetTextProperty()->SetVerticalJustificationToTop();
+    place_text(time_text, 0.6 * font, ph - (panel.label.empty() ? 0.3 : 1.6) * font);
+
+    if (n_failed > 0) {
+      const std::string msg = "failed: " + std::to_string(n_failed) + " (open circles)";
+      failed_text->SetInput(msg.c_str());
+    }
+    failed_text->SetVisibility(n_failed > 0);
+    style_text(failed_text->GetTextProperty(), static_cast<int>(0.85 * font), false);
+    failed_text->GetTextProperty()->SetJustificationToRight();
+    place_text(failed_text, pw - 0.6 * font, 0.5 * font);
+  }
+
+  // A dashed line along the axis x = 0 over the viewed height, for mirrored frames.
+  void update_axis(bool mirror, double y0, double y1) {
+    axis_actor->SetVisibility(mirror);
+    if (!mirror) return;
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> lines;
+    const double dash = (y1 - y0) / 60.0;
+    for (double y = y0; y < y1; y += 2 * dash) {
+      const vtkIdType a = pts->InsertNextPoint(0.0, y, kAxisZ);
+      const vtkIdType b = pts->InsertNextPoint(0.0, std::min(y + dash, y1), kAxisZ);
+      const vtkIdType ids[2] = {a, b};
+      lines->InsertNextCell(2, ids);
+    }
+    axis_poly->SetPoints(pts);
+    axis_poly->SetLines(lines);
+  }
+
+  // The digitised profile as a polyline, mirrored like the particles.
+  void update_profile(const std::vector<std::array<double, 2>>& profile, bool mirror) {
+    profile_actor->SetVisibility(profile.size() >= 2);
+    if (profile.size() < 2) return;
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> lines;
+    for (int side = 0; side < (mirror ? 2 : 1); ++side) {
+      lines->InsertNextCell(static_cast<int>(profile.size()));
+      for (const auto& p : profile)
+        lines->InsertCellPoint(pts->InsertNextPoint(side == 0 ? p[0] : -p[0], p[1], kProfileZ));
+    }
+    profile_poly->SetPoints(pts);
+    profile_poly->SetLines(lines);
+  }
+};
+
+// A photograph at a given scale, centred in its panel.
+struct PhotoView : PanelBase {
+  vtkNew<vtkImageActor> image_actor;
+  std::string loaded_path;
+  vtkSmartPointer<vtkImageData> image;
+
+  PhotoView() { ren->AddActor(image_actor); }
+
+  void update(const PhotoPanel& photo, const FrameSpec& spec, int pw, int ph, int font) {
+    if (photo.path != loaded_path) {
+      vtkNew<vtkImageReader2Factory> factory;
+      vtkSmartPointer<vtkImageReader2> reader;
+      reader.TakeReference(factory->CreateImageReader2(photo.path.c_str()));
+      if (!reader) throw std::invalid_argument("cannot read image '" + photo.path + "'");
+      reader->SetFileName(photo.path.c_str());
+      reader->Update();
+      image = vtkSmartPointer<vtkImageData>::New();
+      image->DeepCopy(reader->GetOutput());
+      if (image->GetNumberOfPoints() == 0)
+        throw std::invalid_argument("image '" + photo.path + "' is empty or unreadable");
+      loaded_path = photo.path;
+    }
+    const int* dims = image->GetDimensions();
+    const double s = photo.metres_per_pixel;
+    const double mpp =
+        set_camera(ren, spec.view, pw, ph, static_cast<int>(2.6 * font), static_cast<int>(2.4 * font));
+    const double cx = 0.5 * (spec.view[0] + spec.view[1]);
+    const double cy = 0.5 * (spec.view[2] + spec.view[3]);
+    image->SetSpacing(s, s, 1.0);
+    image->SetOrigin(cx - 0.5 * (dims[0] - 1) * s, cy - 0.5 * (dims[1] - 1) * s, -0.005);
+    image_actor->GetMapper()->SetInputData(image);
+    image_actor->InterpolateOn();
+    annotate(photo.label, pw, ph, font, mpp);
+  }
+};
+
+}  // namespace
+
+Region frame_region(const Snapshot& snap, bool mirror, double margin) {
+  return with_margin(particle_bounds(snap, mirror), margin);
+}
+
+bool mirrored(const Snapshot& snap, const FrameSpec& spec) {
+  return spec.mirror_axis && snap.geometry == Geometry::axisymmetric;
+}
+
+struct FrameRenderer::Impl {
+  OffscreenWindow window;
+  vtkNew<vtkLookupTable> lut;
+  std::vector<std::unique_ptr<ParticlePanel>> panels;
+  std::unique_ptr<PhotoView> photo;
+  vtkNew<vtkRenderer> bar_ren;
+  vtkNew<vtkScalarBarActor> bar;
+  vtkNew<vtkDoubleArray> tick_values;  // colour-bar labels at round numbers
+  std::vector<vtkRenderer*> attached;  // renderers currently in the window, in order
+
+  Impl(int w, int h) : window(w, h) {
+    bar_ren->SetBackground(1.0, 1.0, 1.0);
+    bar->SetLookupTable(lut);
+    bar->SetOrientationToVertical();
+    bar->SetNumberOfLabels(5);
+    bar->SetLabelFormat("%.4g");
+    bar->UnconstrainedFontSizeOn();
+    bar->SetDrawFrame(false);
+    bar->SetDrawBackground(false);
+    bar->SetTextPositionToSucceedScalarBar();
+    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    bar_ren->AddActor2D(bar);
+  }
+
+  // Puts exactly `wanted` into the window (cheap when nothing changes).
+  void attach(const std::vector<vtkRenderer*>& wanted) {
+    if (wanted == attached) return;
+    vtkRenderWindow* w = window.vtk_window();
+    for (vtkRenderer* r : attached) w->RemoveRenderer(r);
+    for (vtkRenderer* r : wanted) w->AddRenderer(r);
+    attached = wanted;
+  }
+
+  // The colour bar with its title split before the unit ("pressure" over "[MPa]") and its
+  // font shrunk until the longer line fits the strip.
+  void style_bar(const std::string& title, bool is_flag, int bar_w, int font) {
+    std::string text = title;
+    const auto bracket = text.rfind(" [");
+    if (bracket != std::string::npos) text[bracket] = '\n';
+    std::size_t longest = 0;
+    for (std::size_t start = 0; start <= text.size();) {
+      const auto end = std::min(text.find('\n', start), text.size());
+      longest = std::max(longest, end - start);
+      start = end + 1;
+    }
+    const int title_font = std::max(
+        9, std::min(font, static_cast<int>(0.9 * bar_w / (0.62 * std::max<std::size_t>(longest, 1)))));
+    bar->SetTitle(text.c_str());
+    const double h = window.height();
+    style_text(bar->GetTitleTextProperty(), title_font, false);
+    bar->GetTitleTextProperty()->SetJustificationToCentered();
+    style_text(bar->GetLabelTextProperty(), static_cast<int>(0.85 * font), false);
+    style_text(bar->GetAnnotationTextProperty(), static_cast<int>(0.85 * font), false);
+    bar->GetPositionCoordinate()->SetValue(0.10, 0.08);
+    bar->SetPosition2(0.85, 0.84);
+    bar->SetBarRatio(std::min(0.45, 0.22 * 150.0 / std::max(bar_w, 1)));
+    bar->SetMaximumWidthInPixels(bar_w);
+    bar->SetMaximumHeightInPixels(static_cast<int>(h));
+    bar->SetDrawAnnotations(is_flag);
+    bar->SetDrawTickLabels(!is_flag);
+    const double* r = lut->GetRange();
+    tick_values->Reset();
+    for (double t : nice_ticks(r[0], r[1])) tick_values->InsertNextValue(t);
+    bar->SetCustomLabels(tick_values);
+    bar->SetUseCustomLabels(!is_flag && tick_values->GetNumberOfTuples() >= 2);
+  }
+
+  void draw(const std::vector<Panel>& in, const FrameSpec& spec, const std::optional<PhotoPanel>& photo_panel,
+            const std::string& png_path) {
+    if (in.empty() && !photo_panel) throw std::invalid_argument("a figure needs a panel");
+    std::vector<ScalarField> fields;
+    for (const Panel& p : in) {
+      if (!p.snapshot) throw std::invalid_argument("panel without a snapshot");
+      auto f = select_field(*p.snapshot, spec.field);
+      if (!f) throw std::invalid_argument("snapshot has no field '" + base_field_name(spec.field) + "'");
+      fields.push_back(std::move(*f));
+    }
+    const bool is_flag = !fields.empty() && fields.front().is_flag;
+    const DisplayUnit du = display_unit(fields.empty() ? "" : fields.front().unit);
+    const double lo = is_flag ? 0.0 : spec.range.first * du.scale;
+    const double hi = is_flag ? 1.0 : spec.range.second * du.scale;
+    fill_lookup_table(lut, choose_color_map(lo, hi, is_flag), lo, hi);
+    lut->ResetAnnotations();
+    lut->SetIndexedLookup(is_flag);
+    if (is_flag) {
+      lut->SetAnnotation(vtkVariant(0.0), "intact");
+      lut->SetAnnotation(vtkVariant(1.0), "failed");
+    }
+
+    const int W = window.width(), H = window.height();
+    const int font = std::max(11, static_cast<int>(std::lround(H / 34.0)));
+    const int bar_w = std::clamp(static_cast<int>(std::lround(0.13 * W)), 110, 260);
+    const std::size_t n = in.size() + (photo_panel ? 1 : 0);
+    const int pw = (W - bar_w) / static_cast<int>(n);
+
+    while (panels.size() < in.size()) panels.push_back(std::make_unique<ParticlePanel>(lut));
+    std::vector<vtkRenderer*> wanted;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      ParticlePanel& p = *panels[i];
+      p.ren->SetViewport(double(i * pw) / W, 0.0, double((i + 1) * pw) / W, 1.0);
+      p.update(in[i], fields[i], spec, du.scale, pw, H, font);
+      wanted.push_back(p.ren);
+    }
+    if (photo_panel) {
+      if (!photo) photo = std::make_unique<PhotoView>();
+      photo->ren->SetViewport(double(in.size() * pw) / W, 0.0, double(n * pw) / W, 1.0);
+      photo->update(*photo_panel, spec, pw, H, font);
+      wanted.push_back(photo->ren);
+    }
+    bar_ren->SetViewport(double(W - bar_w) / W, 0.0, 1.0, 1.0);
+    style_bar(fields.empty() ? spec.field : fields.front().title, is_flag, bar_w, font);
+    bar_ren->SetDraw(!fields.empty());
+    wanted.push_back(bar_ren);
+    attach(wanted);
+    window.render_to_png(png_path);
+  }
+};
+
+FrameRenderer::FrameRenderer(int width, int height) : impl_(std::make_unique<Impl>(width, height)) {}
+
+FrameRenderer::~FrameRenderer() = default;
+
+void FrameRenderer::set_size(int width, int height) { impl_->window.set_size(width, height); }
+int FrameRenderer::width() const { return impl_->window.width(); }
+int FrameRenderer::height() const { return impl_->window.height(); }
+
+void FrameRenderer::render(const Snapshot& snap, const FrameSpec& spec, const std::string& png_path,
+                           const std::string& label) {
+  impl_->draw({Panel{&snap, label, {}}}, spec, std::nullopt, png_path);
+}
+
+void FrameRenderer::render_panels(const std::vector<Panel>& panels, const FrameSpec& spec,
+                                  const std::optional<PhotoPanel>& photo, const std::string& png_path) {
+  impl_->draw(panels, spec, photo, png_path);
+}
+
+std::array<double, 2> FrameRenderer::world_to_pixel(std::size_t panel, double x, double y) const {
+  if (panel >= impl_->panels.size()) throw std::out_of_range("no panel " + std::to_string(panel));
+  vtkRenderer* ren = impl_->panels[panel]->ren;
+  ren->SetWorldPoint(x, y, 0.0, 1.0);
+  ren->WorldToDisplay();
+  const double* d = ren->GetDisplayPoint();
+  return {d[0], d[1]};
+}
+
+}  // namespace csph::render

@@ -1,0 +1,46 @@
+// OffscreenWindow: a VTK render window drawn by OSMesa, never on screen, saved as PNG.
+#pragma once
+
+#include <memory>
+#include <string>
+
+class vtkRenderWindow;
+class vtkImageData;
+
+namespace csph::render {
+
+class OsmesaContext;
+
+class OffscreenWindow {
+ public:
+  // Creates the OSMesa context and a vtkGenericOpenGLRenderWindow bound to it. Needs no X
+  // display. Use it from one thread only (the one that created it).
+  OffscreenWindow(int width, int height);
+  ~OffscreenWindow();
+  OffscreenWindow(const OffscreenWindow&) = delete;
+  OffscreenWindow& operator=(const OffscreenWindow&) = delete;
+
+  void set_size(int width, int height);
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // The VTK window: add renderers to it. Owned by this object.
+  vtkRenderWindow* vtk_window();
+
+  // Renders the window's renderers and writes the image to `png_path`, through a temporary
+  // file in the same directory renamed into place (a reader never sees a half-written PNG).
+  // Throws std::runtime_error on failure.
+  void render_to_png(const std::string& png_path);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int width_;
+  int height_;
+};
+
+// Writes `image` to `png_path` atomically (temporary name in the same directory + rename).
+// `compression` is zlib's level 0–9; low levels are much faster for large frames.
+void write_png_atomically(vtkImageData* image, const std::string& png_path, int compression = 2);
+
+}  // namespace csph::render
