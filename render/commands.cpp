@@ -167,42 +167,111 @@ void add_plot(CLI::App& app) {
   struct State {
     PlotOptions options;
     std::string size = "1280x720";
+    std::string profile_at;
+    bool near_axis = false, all_particles = false;
   };
   auto st = std::make_shared<State>();
-  CLI::App* cmd = app.add_subcommand("plot", "Plot columns of DIR/history.csv against time (PNG)");
-  cmd->add_option("DIR", st->options.dir, "Output directory of a run (holds history.csv)")
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "Plot history.csv columns of one or more runs against time, or a field along the axis (PNG)");
+  cmd->add_option("DIRS", st->options.dirs,
+                  "Output directories of runs (hold history.csv; frames.pvd for --profile-at); several are "
+                  "overlaid in one chart")
       ->required()
-      ->check(CLI::ExistingDirectory);
-  cmd->add_option("-y,--y", st->options.y, "Column to plot; repeat for more (at most two different units)")
+      ->check(CLI::ExistingDirectory)
+      ->type_name("DIR [DIR…]");
+  cmd->add_option("-y,--y", st->options.y,
+                  "Column to plot (a field spec with --profile-at); repeat for more (at most two different "
+                  "units; one with --profile-at)")
       ->required()
       ->allow_extra_args(false)
       ->type_name("COLUMN");
-  cmd->add_option("-x,--x", st->options.x, "Column for the horizontal axis")
-      ->capture_default_str()
-      ->type_name("COLUMN");
+  auto* xopt = cmd->add_option("-x,--x", st->options.x, "Column for the horizontal axis")
+                   ->capture_default_str()
+                   ->type_name("COLUMN");
+  cmd->add_option("--label", st->options.labels,
+                  "Legend name of a run, replacing its name; give one per DIR, in order")
+      ->allow_extra_args(false)
+      ->type_name("NAME");
   cmd->add_option("--theory", st->options.theory, "Overlay a closed-form solution: rod1d")
       ->check(CLI::IsMember({"rod1d"}))
       ->type_name("NAME");
-  cmd->add_option("-o,--out", st->options.out, "Figure to write (default DIR/plot_<first column>.png)")
+  auto* at = cmd->add_option("--profile-at", st->profile_at,
+                             "Profile mode: plot the --y fields along the axis in the frame nearest T (6e-6, "
+                             "12us, …) instead of history columns")
+                 ->type_name("T");
+  auto* near = cmd->add_flag("--near-axis", st->near_axis,
+                             "With --profile-at: only the particles of the first row, |r| < 0.75 spacing "
+                             "(default for axisymmetric runs along z)");
+  auto* all = cmd->add_flag("--all-particles", st->all_particles,
+                            "With --profile-at: every particle, drawn as points (default for plane strain)");
+  near->excludes(all);
+  auto* along = cmd->add_option("--along", st->options.along,
+                                "With --profile-at: coordinate of the horizontal axis, z (axial; y in plane "
+                                "strain) or r (x)")
+                    ->check(CLI::IsMember({"z", "y", "r", "x"}))
+                    ->capture_default_str()
+                    ->type_name("AXIS");
+  auto* csv = cmd->add_option("--csv", st->options.csv,
+                              "With --profile-at: also write the plotted points as CSV")
+                  ->type_name("POINTS.csv");
+  cmd->add_option("-o,--out", st->options.out,
+                  "Figure to write (default FIRST_DIR/plot_<first column>.png, with --profile-at "
+                  "FIRST_DIR/profile_<field>_<T>us.png)")
       ->type_name("FIG.png");
+  cmd->add_option("--title", st->options.title, "Title above the chart (profile mode default: the time)")
+      ->type_name("TEXT");
+  cmd->add_option("--ylabel", st->options.ylabel, "Title of the vertical (left) axis")->type_name("TEXT");
+  cmd->add_option("--legend", st->options.legend, "Legend position")
+      ->check(CLI::IsMember({"top-right", "top-left", "top", "bottom-right", "bottom-left", "bottom"}))
+      ->capture_default_str()
+      ->type_name("WHERE");
   cmd->add_option("--size", st->size, "Figure size in pixels")->type_name("WxH")->capture_default_str();
   cmd->footer(
-      "Units come from the column names: _mps m/s, _Pa (plotted in MPa), _N, _J, _s (plotted in µs). "
-      "Time columns are in seconds and plotted in µs.\n"
-      "--theory rod1d overlays the 1D elastic-wave solution of two equal rods in symmetric impact at a "
-      "rod's mid-length, for columns probe.<name>.vz_mps and probe.<name>.stress_zz_Pa of a probe whose "
-      "\"body\" is one of the rods (probes[k].body in DIR/scene.json; the probe should sit at mid-length). "
-      "From DIR/scene.json: "
-      "L = bodies[k].shape.length, c = sqrt(E/rho0) from materials[bodies[k].material] (youngs_modulus, "
-      "density), v = |bodies[0].velocity[1]|. Velocity: +v (the body's initial direction) until L/(2c), 0 "
-      "until 3L/(2c), then -v. Axial stress: 0, then -rho0*c*v between L/(2c) and 3L/(2c), then 0.\n"
-      "Impact is taken to start at t = 0.\n"
-      "Example: csph plot runs/rod_impact --y probe.left_mid.vz_mps --y probe.right_mid.vz_mps --theory "
-      "rod1d");
-  cmd->callback([st] {
+      std::string(
+          "History mode. Units come from the column names: _mps m/s, _Pa (plotted in MPa), _N, _J, _s "
+          "(plotted in µs). Time columns are in seconds and plotted in µs. With several DIRs every "
+          "column of every run is drawn, labelled \"<run>: <column>\"; the run is \"name\" in "
+          "DIR/scene.json, else the directory name, and runs sharing a name are labelled by their "
+          "directory names (or give --label once per DIR).\n"
+          "--theory rod1d overlays the 1D elastic-wave solution of two equal rods in symmetric impact, read "
+          "from DIR/scene.json: L = bodies[k].shape.length, c = sqrt(E/rho0) from "
+          "materials[bodies[k].material] (youngs_modulus, density), v = |bodies[0].velocity[1]|; impact "
+          "at t = 0. Columns: probe.<name>.vz_mps and probe.<name>.stress_zz_Pa of a probe whose \"body\" "
+          "is one of the rods, at mid-length: velocity +v (the body's initial direction) until L/(2c), 0 "
+          "until 3L/(2c), then -v; axial stress 0, then -rho0*c*v between L/(2c) and 3L/(2c), then 0. "
+          "<rod>.mean_vz_mps of a run with CSPH contact: linear from +v to -v over the contact 2L/c, then "
+          "-v (the rods separate); runs with contact.method rsph or none get no such line. Runs sharing "
+          "a theory line get it once.\n"
+          "Profile mode (--profile-at T): each run's frame nearest T (refused if none lies within half its "
+          "frame interval); the particles of each body sorted along z (the .vtp point's second "
+          "coordinate), plotted in mm against the --y field in its display unit, one curve per body "
+          "labelled with the body's name; with several DIRs one colour per run, labelled with the run. "
+          "Axisymmetric runs use the first row of particles (|r| < 0.75 spacing) unless --all-particles. "
+          "--theory rod1d adds the 1D solution along both rods at the frame's time, for velocity.z and "
+          "stress.zz. --csv writes <axis>_mm, the fields in SI units, body (and run, with several "
+          "DIRs), one row per plotted particle.\n") +
+      kFieldHelp +
+      "\nExamples:\n"
+      "  csph plot runs/rod_impact --y probe.left_mid.vz_mps --y probe.right_mid.vz_mps --theory rod1d\n"
+      "  csph plot runs/rod_csph runs/rod_rsph --label CSPH --label RSPH --y left.mean_vz_mps "
+      "--y right.mean_vz_mps --theory rod1d --out fig8.png\n"
+      "  csph plot runs/rod_csph runs/rod_rsph --profile-at 12us --y velocity.z --out fig9.png --csv "
+      "fig9.csv");
+  cmd->callback([st, xopt, at, near, all, along, csv] {
     guarded("plot", [&] {
       PlotOptions o = st->options;
       std::tie(o.width, o.height) = parse_size(st->size);
+      if (at->count()) {
+        o.profile_at_s = parse_time(st->profile_at);
+        if (xopt->count()) throw std::runtime_error("--x does not apply with --profile-at (the axis is --along)");
+        if (near->count()) o.near_axis = true;
+        if (all->count()) o.near_axis = false;
+        plot_profile(o);
+        return;
+      }
+      for (const auto* opt : {near, all, along, csv})
+        if (opt->count())
+          throw std::runtime_error(opt->get_name() + " applies to profiles: give --profile-at T with it");
       plot_history(o);
     });
   });

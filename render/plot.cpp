@@ -1,5 +1,6 @@
-// plot: `csph plot` — history.csv columns as a line chart drawn off-screen with VTK's charts,
-// optionally with the 1D elastic-wave theory of the symmetric rod impact (rod_theory.h).
+// plot: `csph plot` — history.csv columns of one or more runs as a line chart drawn off-screen
+// with VTK's charts, or a field along the axis at one time (profile mode), optionally with the
+// 1D elastic-wave theory of the symmetric rod impact (rod_theory.h).
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
@@ -8,7 +9,9 @@
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPen.h>
+#include <vtkBrush.h>
 #include <vtkPlot.h>
+#include <vtkPlotPoints.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
@@ -16,10 +19,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -133,20 +138,27 @@ std::optional<double> find_number(const nlohmann::json& obj, const std::string& 
 struct TheoryRod {
   std::string name;
   rod1d::RodImpact impact;
+  std::optional<double> face_z;  // axial coordinate of the impact face at t = 0, m
 };
 
 // The two rods of a symmetric impact and which rod each probe samples.
 struct RodScene {
   std::vector<TheoryRod> rods;
   std::map<std::string, std::size_t> probe_rod;  // probe name → index in rods
+  std::string contact_method;                    // scene.json contact.method, "" if absent
 
   // The rod behind history columns "probe.<name>.…": the probe's body, else a body so named.
   const TheoryRod* rod_for(const std::string& probe) const {
     if (const auto it = probe_rod.find(probe); it != probe_rod.end()) return &rods[it->second];
+    return rod_named(probe);
+  }
+  const TheoryRod* rod_named(const std::string& body) const {
     for (const auto& r : rods)
-      if (r.name == probe) return &r;
+      if (r.name == body) return &r;
     return nullptr;
   }
+  // Rods that separate after 2L/c: contact by CSPH (or a scene that does not say).
+  bool separates() const { return contact_method != "rsph" && contact_method != "none"; }
 };
 
 // Reads the two-rod symmetric impact from DIR/scene.json (see `csph plot --help`).
@@ -205,6 +217,10 @@ RodScene rod_scene(const std::string& dir) {
       throw fail("bodies[" + std::to_string(k) + "].velocity must be [v_r, v_z]");
     const double vz = b["velocity"][1].get<double>();
     r.impact = {*length, rod1d::bar_speed(*e, *rho), *rho, v, vz < 0 ? -1.0 : 1.0};
+    const auto& shape = b["shape"];
+    if (shape.contains("center") && shape["center"].is_array() && shape["center"].size() >= 2 &&
+        shape["center"][1].is_number())
+      r.face_z = shape["center"][1].get<double>() + r.impact.direction * 0.5 * *length;
     rods.push_back(r);
   }
   const auto& a = rods[0].impact;
@@ -216,14 +232,17 @@ RodScene rod_scene(const std::string& dir) {
     throw fail(
         "the 1D theory is for two equal rods (same length and material) meeting at equal and opposite "
         "speeds");
-  RodScene scene{rods, {}};
+  RodScene scene{rods, {}, ""};
+  if (j.contains("contact") && j["contact"].is_object() && j["contact"].contains("method") &&
+      j["contact"]["method"].is_string())
+    scene.contact_method = j["contact"]["method"].get<std::string>();
   if (j.contains("probes") && j["probes"].is_array())
     for (const auto& p : j["probes"]) {
       if (!p.contains("name") || !p["name"].is_string() || !p.contains("body")) continue;
-      const auto& b = p["body"];
+      const auto& pb = p["body"];
       for (std::size_t k = 0; k < rods.size(); ++k)
-        if ((b.is_string() && b.get<std::string>() == rods[k].name) ||
-            (b.is_number_integer() && b.get<long>() == long(k)))
+        if ((pb.is_string() && pb.get<std::string>() == rods[k].name) ||
+            (pb.is_number_integer() && pb.get<long>() == long(k)))
           scene.probe_rod[p["name"].get<std::string>()] = k;
     }
   return scene;
@@ -238,26 +257,52 @@ std::string probe_of(const std::string& column, const std::string& suffix) {
   return column.substr(head.size(), column.size() - head.size() - tail.size());
 }
 
-// Theory curve over [t0, t1] with vertical steps at the wave arrivals.
-void theory_curve(const rod1d::RodImpact& r, bool stress, double t0, double t1, std::vector<double>& ts,
+// The body name in a column "<body>.<suffix>" (not a probe column), or "".
+std::string body_of(const std::string& column, const std::string& suffix) {
+  const std::string tail = "." + suffix;
+  if (column.size() <= tail.size() || column.rfind("probe.", 0) == 0 ||
+      column.compare(column.size() - tail.size(), tail.size(), tail) != 0)
+    return "";
+  return column.substr(0, column.size() - tail.size());
+}
+
+enum class TheoryKind { mid_velocity, mid_stress, mean_velocity };
+
+// Theory curve over [t0, t1]: vertical steps at the wave arrivals of the mid-length values;
+// corners at 0 and 2L/c of the mean velocity.
+void theory_curve(const rod1d::RodImpact& r, TheoryKind kind, double t0, double t1, std::vector<double>& ts,
                   std::vector<double>& vs) {
-  const auto f = [&](double t) { return stress ? rod1d::mid_axial_stress(r, t) : rod1d::mid_velocity(r, t); };
+  const auto f = [&](double t) {
+    switch (kind) {
+      case TheoryKind::mid_stress: return rod1d::mid_axial_stress(r, t);
+      case TheoryKind::mean_velocity: return rod1d::mean_velocity(r, t);
+      default: return rod1d::mid_velocity(r, t);
+    }
+  };
   ts = {t0};
   vs = {f(t0)};
-  for (double b : {rod1d::arrival_time(r), rod1d::release_time(r)})
-    if (b > t0 && b < t1) {
-      ts.push_back(b);
-      vs.push_back(vs.back());
-      ts.push_back(b);
-      vs.push_back(f(b));
-    }
+  if (kind == TheoryKind::mean_velocity) {
+    for (double b : {0.0, rod1d::contact_time(r)})
+      if (b > t0 && b < t1) {
+        ts.push_back(b);
+        vs.push_back(f(b));
+      }
+  } else {
+    for (double b : {rod1d::arrival_time(r), rod1d::release_time(r)})
+      if (b > t0 && b < t1) {
+        ts.push_back(b);
+        vs.push_back(vs.back());
+        ts.push_back(b);
+        vs.push_back(f(b));
+      }
+  }
   ts.push_back(t1);
   vs.push_back(f(t1));
 }
 
 vtkPlot* add_line(vtkChartXY* chart, const std::string& name, const std::vector<double>& x,
                   const std::vector<double>& y, double xs, double ys, const std::array<unsigned char, 3>& rgb,
-                  bool dashed) {
+                  bool dashed, bool points = false) {
   vtkNew<vtkTable> table;
   vtkNew<vtkDoubleArray> xa, ya;
   xa->SetName("x");
@@ -270,16 +315,20 @@ vtkPlot* add_line(vtkChartXY* chart, const std::string& name, const std::vector<
   }
   table->AddColumn(xa);
   table->AddColumn(ya);
-  vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+  vtkPlot* line = chart->AddPlot(points ? vtkChart::POINTS : vtkChart::LINE);
   line->SetInputData(table, 0, 1);
   line->SetColor(rgb[0], rgb[1], rgb[2], 255);
-  line->SetWidth(dashed ? 1.5f : 2.5f);
+  line->SetWidth(dashed ? 2.0f : 2.5f);
   line->SetLabel(name);
   if (dashed) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
+  if (auto* pp = vtkPlotPoints::SafeDownCast(line); pp && points) {
+    pp->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    pp->SetMarkerSize(5.0f);
+  }
   return line;
 }
 
-// Data extent of the lines on one vertical axis.
+// Data extent of the lines on one axis.
 struct Extent {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -std::numeric_limits<double>::infinity();
@@ -316,23 +365,161 @@ void style_axis(vtkAxis* axis, const std::string& title, int font) {
   style_text(axis->GetLabelProperties(), static_cast<int>(0.85 * font));
 }
 
+// Legend placement inside the plot area from "top-right", "bottom-left", "top", ….
+void place_legend(vtkChartXY* chart, const std::string& where, int font) {
+  static const std::map<std::string, std::pair<int, int>> places{
+      {"top-right", {vtkChartLegend::RIGHT, vtkChartLegend::TOP}},
+      {"top-left", {vtkChartLegend::LEFT, vtkChartLegend::TOP}},
+      {"top", {vtkChartLegend::CENTER, vtkChartLegend::TOP}},
+      {"bottom-right", {vtkChartLegend::RIGHT, vtkChartLegend::BOTTOM}},
+      {"bottom-left", {vtkChartLegend::LEFT, vtkChartLegend::BOTTOM}},
+      {"bottom", {vtkChartLegend::CENTER, vtkChartLegend::BOTTOM}}};
+  const auto it = places.find(where);
+  if (it == places.end())
+    throw std::runtime_error("--legend '" + where +
+                             "' is not one of top-right, top-left, top, bottom-right, bottom-left, bottom");
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(it->second.first);
+  chart->GetLegend()->SetVerticalAlignment(it->second.second);
+  style_text(chart->GetLegend()->GetLabelProperties(), static_cast<int>(0.8 * font));
+  chart->GetLegend()->GetBrush()->SetColor(255, 255, 255, 230);
+}
+
+// A chart on an off-screen window, white background.
+struct ChartWindow {
+  OffscreenWindow window;
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkChartXY> chart;
+  vtkNew<vtkContextActor> actor;
+  ChartWindow(int w, int h) : window(w, h) {
+    ren->SetBackground(1, 1, 1);
+    window.vtk_window()->AddRenderer(ren);
+    actor->GetScene()->AddItem(chart);
+    actor->GetScene()->SetRenderer(ren);
+    ren->AddActor(actor);
+  }
+};
+
+void set_title(vtkChartXY* chart, const std::string& title, int font) {
+  if (title.empty()) return;
+  chart->SetTitle(title);
+  style_text(chart->GetTitleProperties(), font);
+}
+
+std::vector<std::string> effective_dirs(const PlotOptions& o) {
+  if (!o.dirs.empty()) return o.dirs;
+  if (!o.dir.empty()) return {o.dir};
+  throw std::runtime_error("plot needs a run directory");
+}
+
+// "name" in DIR/scene.json, or "" if there is none.
+std::string scene_name(const std::string& dir) {
+  const fs::path path = fs::path(dir) / "scene.json";
+  if (!fs::exists(path)) return "";
+  std::ifstream in(path);
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+  return j.is_object() && j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : "";
+}
+
+std::string dir_name(const std::string& dir) {
+  const fs::path p = fs::weakly_canonical(fs::path(dir));
+  const std::string n = p.filename().string();
+  return n.empty() ? dir : n;
+}
+
+// Assigns `fallback(i)` to every entry whose name is shared with another entry.
+template <class Fallback>
+void separate_duplicates(std::vector<std::string>& names, Fallback fallback) {
+  std::map<std::string, int> count;
+  for (const auto& n : names) ++count[n];
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (count[names[i]] > 1) names[i] = fallback(i);
+}
+
+std::string format_time_us(double t) {
+  std::ostringstream o;
+  o << std::setprecision(4) << t * 1e6 << " \xC2\xB5s";
+  return o.str();
+}
+
+// A theory line, drawn once however many runs share it.
+struct TheoryLine {
+  std::string what;  // column or field
+  std::string run;   // label of the (first) run it belongs to
+  int corner = 0;
+  std::vector<double> x, y;
+  double xs = 1.0, ys = 1.0;
+};
+
+// Draws the distinct theory lines, labelled "<what> (1D theory)", or "<run>: <what> (1D theory)"
+// where runs disagree; `one_entry` keeps a single legend entry "1D theory".
+void draw_theory(vtkChartXY* chart, const std::vector<TheoryLine>& lines, bool one_entry) {
+  std::vector<const TheoryLine*> unique;
+  for (const auto& l : lines)
+    if (std::none_of(unique.begin(), unique.end(),
+                     [&](const TheoryLine* u) { return u->what == l.what && u->x == l.x && u->y == l.y; }))
+      unique.push_back(&l);
+  std::map<std::string, int> per_what;
+  for (const auto* u : unique) ++per_what[u->what];
+  bool first = true;
+  for (const auto* u : unique) {
+    const std::string label =
+        one_entry ? "1D theory" : (per_what[u->what] > 1 ? u->run + ": " : "") + u->what + " (1D theory)";
+    vtkPlot* t = add_line(chart, label, u->x, u->y, u->xs, u->ys, kTheoryColor, true);
+    chart->SetPlotCorner(t, u->corner);
+    if (one_entry && !first) t->SetLegendVisibility(false);
+    first = false;
+  }
+}
+
 }  // namespace
 
+std::vector<std::string> run_labels(const std::vector<std::string>& dirs, const std::vector<std::string>& labels) {
+  if (!labels.empty()) {
+    if (labels.size() != dirs.size())
+      throw std::runtime_error("--label given " + std::to_string(labels.size()) + " times for " +
+                               std::to_string(dirs.size()) + " run directories (give one per directory)");
+    return labels;
+  }
+  std::vector<std::string> names;
+  for (const auto& d : dirs) {
+    const std::string n = scene_name(d);
+    names.push_back(n.empty() ? dir_name(d) : n);
+  }
+  separate_duplicates(names, [&](std::size_t i) { return dir_name(dirs[i]); });
+  separate_duplicates(names, [&](std::size_t i) { return dirs[i]; });
+  return names;
+}
+
 std::string plot_history(const PlotOptions& o) {
+  if (o.profile_at_s) return plot_profile(o);
   if (o.y.empty()) throw std::runtime_error("plot needs at least one --y COLUMN");
   if (!o.theory.empty() && o.theory != "rod1d")
     throw std::runtime_error("unknown --theory '" + o.theory + "' (known: rod1d)");
-  const fs::path csv = fs::path(o.dir) / "history.csv";
-  const History h = read_history_csv(csv.string());
-  std::string known;
-  for (const auto& c : h.columns) known += (known.empty() ? "" : ", ") + c;
-  const auto* x = h.column(o.x);
-  if (!x)
-    throw std::runtime_error("no column '" + o.x + "' in " + csv.string() + " (columns: " + known + ")");
-  if (x->empty()) throw std::runtime_error(csv.string() + " has no rows");
-  for (const auto& y : o.y)
-    if (!h.column(y))
-      throw std::runtime_error("no column '" + y + "' in " + csv.string() + " (columns: " + known + ")");
+  const std::vector<std::string> dirs = effective_dirs(o);
+  const std::vector<std::string> labels = run_labels(dirs, o.labels);
+  const bool several = dirs.size() > 1 || !o.labels.empty();
+
+  std::vector<History> histories;
+  for (const auto& dir : dirs) {
+    const fs::path csv = fs::path(dir) / "history.csv";
+    History h = read_history_csv(csv.string());
+    std::string known;
+    for (const auto& c : h.columns) known += (known.empty() ? "" : ", ") + c;
+    const auto* x = h.column(o.x);
+    if (!x)
+      throw std::runtime_error("no column '" + o.x + "' in " + csv.string() + " (columns: " + known + ")");
+    if (x->empty()) throw std::runtime_error(csv.string() + " has no rows");
+    for (const auto& y : o.y)
+      if (!h.column(y))
+        throw std::runtime_error("no column '" + y + "' in " + csv.string() + " (columns: " + known + ")");
+    histories.push_back(std::move(h));
+  }
 
   // Up to two display units: the first on the left axis, the second on the right.
   std::vector<std::string> units;
@@ -346,54 +533,73 @@ std::string plot_history(const PlotOptions& o) {
 
   const ColumnUnit xu = column_unit(o.x);
   const int font = std::max(11, o.height / 36);
-  OffscreenWindow window(o.width, o.height);
-  vtkNew<vtkRenderer> ren;
-  ren->SetBackground(1, 1, 1);
-  window.vtk_window()->AddRenderer(ren);
-  vtkNew<vtkChartXY> chart;
-  vtkNew<vtkContextActor> actor;
-  actor->GetScene()->AddItem(chart);
-  actor->GetScene()->SetRenderer(ren);
-  ren->AddActor(actor);
+  ChartWindow cw(o.width, o.height);
+  vtkChartXY* chart = cw.chart;
 
-  std::size_t colour = 0;
   std::map<std::string, int> count_per_unit;
   for (const auto& y : o.y) ++count_per_unit[column_unit(y).unit];
-  const double t0 = *std::min_element(x->begin(), x->end()), t1 = *std::max_element(x->begin(), x->end());
-  const std::optional<RodScene> rods =
-      o.theory == "rod1d" ? std::optional<RodScene>(rod_scene(o.dir)) : std::nullopt;
-  if (rods && o.x != "time_s") throw std::runtime_error("--theory rod1d needs --x time_s");
-  bool theory_drawn = false;
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (const auto& h : histories) {
+    const auto* x = h.column(o.x);
+    t0 = std::min(t0, *std::min_element(x->begin(), x->end()));
+    t1 = std::max(t1, *std::max_element(x->begin(), x->end()));
+  }
+  std::vector<std::optional<RodScene>> rods;
+  for (const auto& dir : dirs)
+    rods.push_back(o.theory == "rod1d" ? std::optional<RodScene>(rod_scene(dir)) : std::nullopt);
+  if (o.theory == "rod1d" && o.x != "time_s") throw std::runtime_error("--theory rod1d needs --x time_s");
+
+  std::size_t colour = 0;
   std::array<Extent, 2> extents;
-  for (const auto& y : o.y) {
-    const ColumnUnit yu = column_unit(y);
-    const auto rgb = kLineColors[colour++ % kLineColors.size()];
-    vtkPlot* p = add_line(chart, y, *x, *h.column(y), xu.scale, yu.scale, rgb, false);
-    const int corner = yu.unit == units.front() ? 0 : 1;
-    chart->SetPlotCorner(p, corner);
-    extents[corner].add(*h.column(y), yu.scale);
-    if (rods) {
-      const std::string pv = probe_of(y, "vz_mps"), ps = probe_of(y, "stress_zz_Pa");
-      if (const TheoryRod* rod = rods->rod_for(pv.empty() ? ps : pv); rod && !(pv.empty() && ps.empty())) {
-        std::vector<double> ts, vs;
-        theory_curve(rod->impact, !ps.empty(), t0, t1, ts, vs);
-        vtkPlot* t = add_line(chart, y + " (1D theory)", ts, vs, xu.scale, yu.scale, kTheoryColor, true);
-        chart->SetPlotCorner(t, corner);
-        extents[corner].add(vs, yu.scale);
-        theory_drawn = true;
+  std::vector<TheoryLine> theory;
+  bool mean_skipped = false;
+  for (std::size_t r = 0; r < dirs.size(); ++r) {
+    const History& h = histories[r];
+    const auto* x = h.column(o.x);
+    for (const auto& y : o.y) {
+      const ColumnUnit yu = column_unit(y);
+      const auto rgb = kLineColors[colour++ % kLineColors.size()];
+      vtkPlot* p = add_line(chart, several ? labels[r] + ": " + y : y, *x, *h.column(y), xu.scale, yu.scale,
+                            rgb, false);
+      const int corner = yu.unit == units.front() ? 0 : 1;
+      chart->SetPlotCorner(p, corner);
+      extents[corner].add(*h.column(y), yu.scale);
+      if (!rods[r]) continue;
+      const std::string pv = probe_of(y, "vz_mps"), ps = probe_of(y, "stress_zz_Pa"),
+                        bm = body_of(y, "mean_vz_mps");
+      const TheoryRod* rod = nullptr;
+      TheoryKind kind = TheoryKind::mid_velocity;
+      if (!pv.empty() || !ps.empty()) {
+        rod = rods[r]->rod_for(pv.empty() ? ps : pv);
+        kind = pv.empty() ? TheoryKind::mid_stress : TheoryKind::mid_velocity;
+      } else if (!bm.empty()) {
+        rod = rods[r]->rod_named(bm);
+        kind = TheoryKind::mean_velocity;
+        if (rod && !rods[r]->separates()) {
+          rod = nullptr;
+          mean_skipped = true;
+        }
       }
+      if (!rod) continue;
+      TheoryLine line{y, labels[r], corner, {}, {}, xu.scale, yu.scale};
+      theory_curve(rod->impact, kind, t0, t1, line.x, line.y);
+      extents[corner].add(line.y, yu.scale);
+      theory.push_back(std::move(line));
     }
   }
-  if (rods && !theory_drawn) {
-    std::string probes;
-    for (const auto& [probe, k] : rods->probe_rod) probes += (probes.empty() ? "" : ", ") + probe;
-    if (probes.empty())
-      for (const auto& rod : rods->rods) probes += (probes.empty() ? "" : ", ") + rod.name;
+  if (o.theory == "rod1d" && theory.empty()) {
+    std::string names;
+    for (const auto& [probe, k] : rods.front()->probe_rod) names += (names.empty() ? "" : ", ") + probe;
+    if (names.empty())
+      for (const auto& rod : rods.front()->rods) names += (names.empty() ? "" : ", ") + rod.name;
     throw std::runtime_error(
         "--theory rod1d applies to columns probe.<name>.vz_mps and probe.<name>.stress_zz_Pa of a "
         "probe on a rod (" +
-        probes + "); none was given with --y");
+        names + "), and <rod>.mean_vz_mps of a run with CSPH contact; " +
+        (mean_skipped ? "the runs given have contact.method rsph or none (the rods do not separate)"
+                      : "none was given with --y"));
   }
+  draw_theory(chart, theory, false);
 
   style_axis(chart->GetAxis(vtkAxis::BOTTOM), axis_title(xu.quantity, xu.unit), font);
   if (t1 > t0) {
@@ -406,14 +612,278 @@ std::string plot_history(const PlotOptions& o) {
     if (count_per_unit[units[g]] == 1)
       for (const auto& y : o.y)
         if (column_unit(y).unit == units[g]) quantity = column_unit(y).quantity;
-    style_axis(chart->GetAxis(g == 0 ? vtkAxis::LEFT : vtkAxis::RIGHT), axis_title(quantity, units[g]), font);
+    std::string title = axis_title(quantity, units[g]);
+    if (g == 0 && !o.ylabel.empty()) title = o.ylabel;
+    style_axis(chart->GetAxis(g == 0 ? vtkAxis::LEFT : vtkAxis::RIGHT), title, font);
   }
-  chart->SetShowLegend(true);
-  style_text(chart->GetLegend()->GetLabelProperties(), static_cast<int>(0.8 * font));
+  place_legend(chart, o.legend, font);
+  set_title(chart, o.title, font);
 
   const std::string out =
-      o.out.empty() ? (fs::path(o.dir) / ("plot_" + o.y.front() + ".png")).string() : o.out;
-  window.render_to_png(out);
+      o.out.empty() ? (fs::path(dirs.front()) / ("plot_" + o.y.front() + ".png")).string() : o.out;
+  cw.window.render_to_png(out);
+  std::cout << "csph plot: wrote " << out << '\n';
+  return out;
+}
+
+std::vector<ProfileCurve> extract_profile(const Snapshot& snap, const std::string& spec, bool near_axis,
+                                          bool along_axial) {
+  std::optional<ScalarField> f;
+  try {
+    f = select_field(snap, spec);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
+  if (!f) {
+    std::string known;
+    for (const auto& field : snap.fields) known += (known.empty() ? "" : ", ") + field.name;
+    throw std::runtime_error("no field '" + base_field_name(spec) + "' in the frame (fields: " + known + ")");
+  }
+  int n_bodies = 0;
+  for (int b : snap.body) n_bodies = std::max(n_bodies, b + 1);
+  std::vector<std::vector<std::size_t>> members(static_cast<std::size_t>(n_bodies));
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    if (near_axis) {
+      const double d = i < snap.spacing.size() ? snap.spacing[i] : 0.0;
+      if (!(std::abs(snap.x[i]) < 0.75 * d)) continue;
+    }
+    members[static_cast<std::size_t>(i < snap.body.size() ? snap.body[i] : 0)].push_back(i);
+  }
+  const std::vector<double>& coord = along_axial ? snap.y : snap.x;
+  std::vector<ProfileCurve> out;
+  for (int b = 0; b < n_bodies; ++b) {
+    auto& idx = members[static_cast<std::size_t>(b)];
+    if (idx.empty()) continue;
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t l, std::size_t r) { return coord[l] < coord[r]; });
+    ProfileCurve c;
+    c.body = b;
+    c.body_name = b < static_cast<int>(snap.body_names.size()) ? snap.body_names[b] : "body" + std::to_string(b);
+    for (std::size_t i : idx) {
+      c.s.push_back(coord[i]);
+      c.value.push_back(f->values[i]);
+    }
+    out.push_back(std::move(c));
+  }
+  if (out.empty())
+    throw std::runtime_error(near_axis ? "no particle lies within 0.75 spacing of the axis"
+                                       : "the frame has no particles");
+  return out;
+}
+
+namespace {
+
+// The axial velocity or axial stress component, which the rod theory gives along the rod.
+enum class ProfileTheory { none, velocity, stress };
+ProfileTheory profile_theory_kind(const std::string& spec, Geometry g) {
+  const std::string base = base_field_name(spec);
+  const std::string comp = spec.size() > base.size() ? spec.substr(base.size() + 1) : "";
+  const bool axi = g == Geometry::axisymmetric;
+  if (base == "velocity" && (comp == "1" || comp == (axi ? "z" : "y"))) return ProfileTheory::velocity;
+  if (base == "stress" && (comp == "1" || comp == (axi ? "zz" : "yy"))) return ProfileTheory::stress;
+  return ProfileTheory::none;
+}
+
+// The theory along one rod at time t: (z, value) with vertical steps at the fronts.
+void rod_profile(const TheoryRod& rod, ProfileTheory kind, double t, std::vector<double>& zs,
+                 std::vector<double>& vs) {
+  const auto& r = rod.impact;
+  const double L = r.length_m, c = r.bar_speed_mps;
+  std::vector<double> cuts{0.0, L};
+  for (double s : {c * t, 2.0 * L - c * t})
+    if (s > 0.0 && s < L) cuts.push_back(s);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  zs.clear();
+  vs.clear();
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
+    const double v =
+        kind == ProfileTheory::velocity ? rod1d::velocity_at(r, mid, t) : rod1d::axial_stress_at(r, mid, t);
+    for (double s : {cuts[k], cuts[k + 1]}) {
+      zs.push_back(*rod.face_z - r.direction * s);  // the rod lies behind its impact face
+      vs.push_back(v);
+    }
+  }
+}
+
+std::string safe_file_part(std::string s) {
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')) c = '_';
+  return s;
+}
+
+}  // namespace
+
+std::string plot_profile(const PlotOptions& o) {
+  if (!o.profile_at_s) throw std::runtime_error("plot_profile needs a time (--profile-at)");
+  if (o.y.empty()) throw std::runtime_error("--profile-at needs at least one --y FIELD (e.g. velocity.z)");
+  if (!o.theory.empty() && o.theory != "rod1d")
+    throw std::runtime_error("unknown --theory '" + o.theory + "' (known: rod1d)");
+  const bool axial = o.along == "z" || o.along == "y";
+  if (!axial && o.along != "r" && o.along != "x")
+    throw std::runtime_error("--along '" + o.along + "': give z (or y), the axial coordinate, or r (or x)");
+  const std::vector<std::string> dirs = effective_dirs(o);
+  const std::vector<std::string> labels = run_labels(dirs, o.labels);
+  const bool several = dirs.size() > 1 || !o.labels.empty();
+  const double t = *o.profile_at_s;
+
+  std::vector<RunInfo> runs;
+  for (const auto& d : dirs) runs.push_back(open_run(d));
+  const Geometry geometry = run_geometry(runs.front());
+  for (const auto& r : runs)
+    if (run_geometry(r) != geometry)
+      throw std::runtime_error("runs differ in geometry: '" + runs.front().name + "' is " +
+                               to_string(geometry) + ", '" + r.name + "' is " + to_string(run_geometry(r)) +
+                               "; plot profiles of one geometry only");
+  std::vector<Snapshot> snaps;
+  for (const auto& r : runs) snaps.push_back(read_frame(r, nearest_frame(r, t)));
+
+  const bool near = o.near_axis.value_or(axial && geometry == Geometry::axisymmetric);
+  if (near && !axial)
+    throw std::runtime_error("--near-axis keeps the particles on the axis, a line along z: it needs --along z");
+  const bool axi = geometry == Geometry::axisymmetric;
+  const std::string coord = axial ? (axi ? "z" : "y") : (axi ? "r" : "x");
+
+  // One display unit for all fields.
+  std::string si_unit;
+  std::vector<std::string> titles;
+  for (const auto& y : o.y) {
+    std::optional<ScalarField> f;
+    try {
+      f = select_field(snaps.front(), y);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("run '" + labels.front() + "': " + e.what());
+    }
+    if (!f) {
+      std::string known;
+      for (const auto& field : snaps.front().fields) known += (known.empty() ? "" : ", ") + field.name;
+      throw std::runtime_error("run '" + labels.front() + "' has no field '" + base_field_name(y) +
+                               "' (fields: " + known + ")");
+    }
+    if (&y != &o.y.front() && display_unit(f->unit).unit != display_unit(si_unit).unit)
+      throw std::runtime_error("the --y fields of a profile must share one unit: '" + o.y.front() + "' is in " +
+                               display_unit(si_unit).unit + ", '" + y + "' in " + display_unit(f->unit).unit);
+    if (&y == &o.y.front()) si_unit = f->unit;
+    titles.push_back(f->title);
+  }
+  const DisplayUnit du = display_unit(si_unit);
+
+  const int font = std::max(11, o.height / 36);
+  ChartWindow cw(o.width, o.height);
+  vtkChartXY* chart = cw.chart;
+  Extent xe, ye;
+  std::ofstream csv;
+  if (!o.csv.empty()) {
+    csv.open(o.csv);
+    if (!csv) throw std::runtime_error("cannot write " + o.csv);
+    csv << coord << "_mm";
+    for (const auto& y : o.y) csv << ',' << y;
+    csv << ",body" << (several ? ",run" : "") << '\n';
+    csv << std::setprecision(10);
+  }
+  std::vector<TheoryLine> theory;
+  std::size_t colour = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::vector<std::vector<ProfileCurve>> per_field;
+    for (const auto& y : o.y) {
+      try {
+        per_field.push_back(extract_profile(snaps[r], y, near, axial));
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error("run '" + labels[r] + "': " + e.what());
+      }
+    }
+    for (std::size_t k = 0; k < o.y.size(); ++k) {
+      std::array<unsigned char, 3> run_rgb = kLineColors[colour % kLineColors.size()];
+      if (several) ++colour;
+      bool first_body = true;
+      for (const auto& c : per_field[k]) {
+        // One run: a colour and a legend entry per body. Several: a colour and an entry per run.
+        const auto rgb = several ? run_rgb : kLineColors[colour++ % kLineColors.size()];
+        std::string label = several ? labels[r] : c.body_name;
+        if (o.y.size() > 1) label += ": " + o.y[k];
+        vtkPlot* p = add_line(chart, label, c.s, c.value, 1e3, du.scale, rgb, false, !near);
+        if (several && !first_body) p->SetLegendVisibility(false);
+        first_body = false;
+        xe.add(c.s, 1e3);
+        ye.add(c.value, du.scale);
+      }
+    }
+    if (csv.is_open())
+      for (std::size_t b = 0; b < per_field.front().size(); ++b) {
+        const ProfileCurve& c = per_field.front()[b];
+        for (std::size_t i = 0; i < c.s.size(); ++i) {
+          csv << c.s[i] * 1e3;
+          for (const auto& f : per_field) csv << ',' << f[b].value[i];
+          csv << ',' << c.body_name << (several ? "," + labels[r] : "") << '\n';
+        }
+      }
+    if (o.theory == "rod1d") {
+      if (!axial) throw std::runtime_error("--theory rod1d draws profiles along z only");
+      const RodScene scene = rod_scene(dirs[r]);
+      for (std::size_t k = 0; k < o.y.size(); ++k) {
+        const ProfileTheory kind = profile_theory_kind(o.y[k], geometry);
+        if (kind == ProfileTheory::none)
+          throw std::runtime_error("--theory rod1d gives the axial velocity (velocity." + coord +
+                                   ") and the axial stress (stress." + coord + coord + ") along the rods, not '" +
+                                   o.y[k] + "'");
+        if (!scene.separates() && snaps[r].time_s > rod1d::contact_time(scene.rods.front().impact)) continue;
+        for (const auto& rod : scene.rods) {
+          if (!rod.face_z)
+            throw std::runtime_error("--theory rod1d: bodies in " + dirs[r] +
+                                     "/scene.json need shape.center to place the rods");
+          TheoryLine line{o.y[k], labels[r], 0, {}, {}, 1e3, du.scale};
+          rod_profile(rod, kind, snaps[r].time_s, line.x, line.y);
+          ye.add(line.y, du.scale);
+          theory.push_back(std::move(line));
+        }
+      }
+    }
+  }
+  if (o.theory == "rod1d" && theory.empty())
+    throw std::runtime_error(
+        "--theory rod1d: the rods of these runs do not separate (contact.method rsph or none) and the "
+        "time is past the contact, where the 1D theory of separating rods does not apply");
+  draw_theory(chart, theory, true);
+
+  const std::string ctitle = std::string(axi && axial ? "axial position " : "") + coord;
+  style_axis(chart->GetAxis(vtkAxis::BOTTOM), axis_title(ctitle, "mm"), font);
+  if (xe.hi > xe.lo) {
+    chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+    chart->GetAxis(vtkAxis::BOTTOM)->SetRange(xe.lo, xe.hi);
+  }
+  set_padded_range(chart->GetAxis(vtkAxis::LEFT), ye);
+  std::string ytitle = o.y.size() == 1 ? titles.front() : axis_title(base_field_name(o.y.front()), du.unit);
+  if (!o.ylabel.empty()) ytitle = o.ylabel;
+  style_axis(chart->GetAxis(vtkAxis::LEFT), ytitle, font);
+  place_legend(chart, o.legend, font);
+
+  std::string title = o.title;
+  if (title.empty()) {
+    title = "t = ";
+    for (std::size_t r = 0; r < snaps.size(); ++r) {
+      const bool same = r > 0 && std::abs(snaps[r].time_s - snaps[0].time_s) < 1e-12;
+      if (r > 0 && same) continue;
+      title += (r > 0 ? ", " : "") + format_time_us(snaps[r].time_s) +
+               (snaps.size() > 1 && !std::all_of(snaps.begin(), snaps.end(),
+                                                 [&](const Snapshot& s) {
+                                                   return std::abs(s.time_s - snaps[0].time_s) < 1e-12;
+                                                 })
+                    ? " (" + labels[r] + ")"
+                    : "");
+    }
+    if (near) title += ", particles on the axis";
+  }
+  set_title(chart, title, font);
+
+  std::ostringstream stem;
+  stem << "profile_" << safe_file_part(o.y.front()) << "_" << std::setprecision(4) << t * 1e6 << "us.png";
+  const std::string out = o.out.empty() ? (fs::path(dirs.front()) / stem.str()).string() : o.out;
+  cw.window.render_to_png(out);
+  if (csv.is_open()) {
+    csv.close();
+    if (!csv) throw std::runtime_error("cannot write " + o.csv);
+    std::cout << "csph plot: wrote " << o.csv << '\n';
+  }
   std::cout << "csph plot: wrote " << out << '\n';
   return out;
 }

@@ -6,6 +6,10 @@
 // end at L/c, and its reflection (unloading) the mid-length again at 3L/(2c):
 //   velocity  +v (the rod's initial direction) until L/(2c), 0 until 3L/(2c), then −v;
 //   stress    0 until L/(2c), −ρ0·c·v (compressive) until 3L/(2c), then 0.
+// At a distance s from the impact face (0 ≤ s ≤ L) the front arrives at s/c and the unloading
+// at (2L − s)/c. The contact ends at 2L/c, when the rods separate with their velocities
+// reversed; a rod's mean velocity falls linearly (constant contact force ρ0·c·v·A) from its
+// initial +v to −v over [0, 2L/c].
 #pragma once
 
 #include <cmath>
@@ -32,17 +36,34 @@ inline double release_time(const RodImpact& r) { return 1.5 * r.length_m / r.bar
 // Contact duration 2L/c, s.
 inline double contact_time(const RodImpact& r) { return 2.0 * r.length_m / r.bar_speed_mps; }
 
-// Axial velocity at the rod's mid-length at time t, m/s.
-inline double mid_velocity(const RodImpact& r, double t) {
-  if (t < arrival_time(r)) return r.direction * r.impact_speed_mps;
-  if (t < release_time(r)) return 0.0;
+// Axial velocity at distance s (m) from the impact face at time t, m/s.
+inline double velocity_at(const RodImpact& r, double s, double t) {
+  if (t < s / r.bar_speed_mps) return r.direction * r.impact_speed_mps;
+  if (t < (2.0 * r.length_m - s) / r.bar_speed_mps) return 0.0;
   return -r.direction * r.impact_speed_mps;
 }
 
+// Axial stress at distance s (m) from the impact face at time t, Pa (negative = compression).
+inline double axial_stress_at(const RodImpact& r, double s, double t) {
+  if (t < s / r.bar_speed_mps || t >= (2.0 * r.length_m - s) / r.bar_speed_mps) return 0.0;
+  return -r.density_kgpm3 * r.bar_speed_mps * r.impact_speed_mps;
+}
+
+// Axial velocity at the rod's mid-length at time t, m/s.
+inline double mid_velocity(const RodImpact& r, double t) { return velocity_at(r, 0.5 * r.length_m, t); }
+
 // Axial stress at the rod's mid-length at time t, Pa (negative = compression).
 inline double mid_axial_stress(const RodImpact& r, double t) {
-  if (t < arrival_time(r) || t >= release_time(r)) return 0.0;
-  return -r.density_kgpm3 * r.bar_speed_mps * r.impact_speed_mps;
+  return axial_stress_at(r, 0.5 * r.length_m, t);
+}
+
+// Mean axial velocity of the rod at time t, m/s: +v before the impact, linear to −v at 2L/c
+// (the end of contact), then −v.
+inline double mean_velocity(const RodImpact& r, double t) {
+  const double v = r.direction * r.impact_speed_mps;
+  if (t <= 0.0) return v;
+  if (t >= contact_time(r)) return -v;
+  return v * (1.0 - 2.0 * t / contact_time(r));
 }
 
 }  // namespace csph::render::rod1d

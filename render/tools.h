@@ -67,21 +67,54 @@ Geometry run_geometry(const RunInfo& run);
 // Digitised profile from a CSV with header `r_mm,z_mm`; returns points in m.
 std::vector<std::array<double, 2>> read_profile_csv(const std::string& path);
 
-// ---- csph plot DIR --y COLUMN … ----------------------------------------------------------
+// ---- csph plot DIR… --y COLUMN … / csph plot DIR… --profile-at T --y FIELD … -----------
 
 struct PlotOptions {
-  std::string dir;
-  std::vector<std::string> y;
+  std::string dir;                  // the run, when `dirs` is empty
+  std::vector<std::string> dirs;    // runs overlaid in one chart (takes precedence over `dir`)
+  std::vector<std::string> labels;  // one per run, replacing its name in the legend
+  std::vector<std::string> y;       // history columns; field specs in profile mode
   std::string x = "time_s";
   std::string theory;  // "" or "rod1d"
-  std::string out;     // default DIR/plot_<first y>.png
+  std::string out;     // default <first run>/plot_<first y>.png (profile_<y>_<t>us.png)
+  std::string title;   // chart title (default none; the profile time in profile mode)
+  std::string ylabel;  // left axis title (default from the columns / field)
+  std::string legend = "top-right";  // top-right, top-left, bottom-right, bottom-left, top, bottom
   int width = 1280;
   int height = 720;
+
+  // Profile mode: a field along a line of particles of the frame nearest this time.
+  std::optional<double> profile_at_s;
+  std::optional<bool> near_axis;  // only the first row |x| < 0.75 spacing; default: axisymmetric along z
+  std::string along = "z";        // "z" or "y" (the axial coordinate), "r" or "x"
+  std::string csv;                // also write the plotted points here
 };
 
-// Draws a line chart of DIR/history.csv columns (off-screen VTK charts) to a PNG and returns
-// its path.
+// Draws a line chart of the runs' history.csv columns (off-screen VTK charts) to a PNG and
+// returns its path; with `profile_at_s`, draws plot_profile instead.
 std::string plot_history(const PlotOptions& options);
+
+// Profile mode: the fields along z (or r) of the frame nearest `profile_at_s` of each run, one
+// curve per body, optionally with the rod theory and a CSV of the points.
+std::string plot_profile(const PlotOptions& options);
+
+// Legend names of runs: `labels` if given (one per run), else each run's scene.json "name",
+// else its directory name; runs sharing a name are told apart by their directory names.
+std::vector<std::string> run_labels(const std::vector<std::string>& dirs,
+                                    const std::vector<std::string>& labels = {});
+
+// The points of one body along a line of particles: coordinate `s` (m) and value (SI).
+struct ProfileCurve {
+  int body = 0;
+  std::string body_name;
+  std::vector<double> s;
+  std::vector<double> value;
+};
+// Particles of `snap` of each body, sorted along the axial (second) coordinate, or the radial
+// (first) one if `!along_axial`; with `near_axis`, only those with |x| < 0.75 × spacing. The
+// field spec as for `csph render`. Throws std::runtime_error if the field is absent or bad.
+std::vector<ProfileCurve> extract_profile(const Snapshot& snap, const std::string& spec, bool near_axis,
+                                          bool along_axial = true);
 
 // A CSV of named numeric columns.
 struct History {

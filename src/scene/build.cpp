@@ -81,7 +81,28 @@ ParticleSet build_particles(const SceneDesc& sc) {
   for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
     const ShapeDesc& s = sc.bodies[b].shape;
     const std::size_t first = seeds.size();
-    if (s.type == "sphere") {
+    if (s.type == "sphere" && s.layout == "polar") {
+      // Concentric arcs of radius (k + ½)·d, each split into segments of about d along the arc,
+      // so the outline is a smooth circle (a lattice has a staircase outline whose boundary
+      // normals are off by up to 12° at 16 particles a radius). Each particle stands for its
+      // annular sector: area ρ_k·Δθ·d.
+      const int K = std::max(1, int(std::lround(s.radius / d0)));
+      const double dr = s.radius / K;
+      const double span = axi ? M_PI : 2.0 * M_PI;  // half disc (meridian plane) or full disc
+      for (int k = 0; k < K; ++k) {
+        const double rho = (k + 0.5) * dr;
+        const int m = std::max(axi ? 1 : 3, int(std::lround(span * rho / dr)));
+        const double dth = span / m;
+        const double area = rho * dth * dr;
+        for (int q = 0; q < m; ++q) {
+          const double th = (q + 0.5) * dth;  // axisymmetric: angle from the +z axis, r = ρ sin θ
+          const Vec2 p = axi ? Vec2(rho * std::sin(th), s.center[1] + rho * std::cos(th))
+                             : Vec2(s.center[0] + rho * std::cos(th), s.center[1] + rho * std::sin(th));
+          const double side = std::sqrt(area);
+          seeds.push_back({p, side, side, int(b)});
+        }
+      }
+    } else if (s.type == "sphere") {
       // Lattice symmetric about the centre (and starting half a spacing off the axis).
       const int K = int(std::ceil(s.radius / d0)) + 1;
       const int i0 = axi ? 0 : -K;

@@ -70,6 +70,7 @@ ShapeDesc parse_shape(const JsonNode& n) {
   } else if (type == "sphere") {
     s.radius = n.number("radius", std::nullopt, len);
     s.center = n.vec2("center", Vec2(0, 0), Bounds::range(-1e3, 1e3));
+    s.layout = n.string("layout", "polar", {"polar", "lattice"});
   } else if (type == "plate") {
     s.radius = n.number("radius", std::nullopt, len);
     s.thickness = n.number("thickness", std::nullopt, len);

@@ -54,6 +54,7 @@ struct ShapeDesc {
   double thickness = 0.0;  // plate, along z (y)
   Vec2 center{0.0, 0.0};   // cylinder, sphere, plate
   Vec2 min{0.0, 0.0}, max{0.0, 0.0};  // box corners in the meridian plane
+  std::string layout = "polar";        // sphere: "polar" (concentric arcs) | "lattice"
 };
 
 struct BoundaryDesc {

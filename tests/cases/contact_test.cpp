@@ -1,0 +1,178 @@
+// CSPH contact (paper §2.3–2.4, method.md §4): boundary particles and normals, no ghost stress,
+// no force without penetration, momentum conserved in a glancing impact.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "cases/scene_support.h"
+#include "physics/contact.h"
+#include "sim/simulation.h"
+
+using namespace csph;
+using nlohmann::json;
+
+namespace {
+
+// Distance from a point to the boundary of an axis-aligned rectangle, and its outward normal.
+struct EdgeInfo { double dist; Vec2 normal; double corner_dist; };
+EdgeInfo rect_edge(const Vec2& p, double x0, double x1, double y0, double y1, bool axis_at_x0) {
+  EdgeInfo e{1e300, Vec2(0, 0), 0};
+  auto consider = [&](double d, Vec2 n) { if (d < e.dist) { e.dist = d; e.normal = n; } };
+  if (!axis_at_x0) consider(p[0] - x0, Vec2(-1, 0));
+  consider(x1 - p[0], Vec2(1, 0));
+  consider(p[1] - y0, Vec2(0, -1));
+  consider(y1 - p[1], Vec2(0, 1));
+  double cd = 1e300;
+  for (double cx : {x0, x1})
+    for (double cy : {y0, y1})
+      if (!(axis_at_x0 && cx == x0)) cd = std::min(cd, (p - Vec2(cx, cy)).norm());
+  e.corner_dist = cd;
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("boundary particles sit on the outline only, with outward normals", "[case][contact]") {
+  // Paper Eqs. 17–20 with mirror particles in axisymmetry: flags on the outer row of the
+  // outline, never on the rows along the axis; normals within 10° of the exact outward normal
+  // farther than 2h from a corner (issue 3).
+  for (const char* geo : {"axisymmetric", "plane_strain"}) {
+    const bool axi = std::string(geo) == "axisymmetric";
+    const double x0 = axi ? 0.0 : -2e-3, x1 = 2e-3, y0 = -1.5e-3, y1 = 1.5e-3;
+    const json box = {{"type", "box"}, {"min", {x0, y0}}, {"max", {x1, y1}}};
+    // A second body far away so that a contact module is built.
+    const json far = {{"type", "box"}, {"min", {axi ? 0.0 : -1e-3, 5e-3}}, {"max", {1e-3, 6e-3}}};
+    Simulation sim(test::scene(test::base_scene(geo, json::array({test::body("block", box), test::body("far", far)}))));
+    const auto& ps = sim.particles();
+    const Contact& c = *sim.contact();
+    const double d0 = 2e-4 / 1.65, h = 2e-4;
+    int flagged = 0, missed = 0, wrong = 0, bad_normal = 0;
+    double worst_angle = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.body[i] != 0) continue;
+      const EdgeInfo e = rect_edge(ps.x[i], x0, x1, y0, y1, axi);
+      const bool outer_row = e.dist < 0.6 * d0;
+      if (c.boundary()[i]) {
+        ++flagged;
+        if (!outer_row) ++wrong;
+        if (e.corner_dist > 2 * h) {
+          const double ang = std::acos(std::clamp(c.normal()[i].dot(e.normal), -1.0, 1.0)) * 180 / M_PI;
+          worst_angle = std::max(worst_angle, ang);
+          if (ang > 10) ++bad_normal;
+        }
+      } else if (outer_row) {
+        ++missed;
+      }
+    }
+    INFO(geo << ": " << flagged << " flagged, " << wrong << " off the outline, " << missed
+             << " outline particles missed, worst normal " << worst_angle << "°");
+    CHECK(flagged > 0);
+    CHECK(wrong == 0);
+    CHECK(missed == 0);
+    CHECK(bad_normal == 0);
+  }
+}
+
+TEST_CASE("boundary particles of a disc, axisymmetric (a ball)", "[case][contact]") {
+  const double R = 2e-3;
+  const json ball = {{"type", "sphere"}, {"radius", R}, {"center", {0, 0}}};
+  const json far = {{"type", "box"}, {"min", {0.0, 5e-3}}, {"max", {1e-3, 6e-3}}};
+  Simulation sim(test::scene(test::base_scene("axisymmetric", json::array({test::body("ball", ball), test::body("far", far)}))));
+  const auto& ps = sim.particles();
+  const Contact& c = *sim.contact();
+  const double d0 = 2e-4 / 1.65;
+  int wrong = 0, flagged = 0, bad_normal = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.body[i] != 0 || !c.boundary()[i]) continue;
+    ++flagged;
+    const double r = ps.x[i].norm();
+    if (r < R - 1.5 * d0) ++wrong;  // interior, or an axis row away from the surface
+    const double ang = std::acos(std::clamp(c.normal()[i].dot(ps.x[i] / r), -1.0, 1.0)) * 180 / M_PI;
+    worst = std::max(worst, ang);
+    if (ang > 10) { ++bad_normal; WARN("normal off by " << ang << "° at r = " << ps.x[i][0] / d0 << " d0, z = " << ps.x[i][1] / d0 << " d0"); }
+  }
+  INFO(flagged << " flagged, " << wrong << " inside, worst normal " << worst << "°");
+  CHECK(flagged > 0);
+  CHECK(wrong == 0);
+  CHECK(bad_normal == 0);
+}
+
+TEST_CASE("no ghost stress: bodies within a kernel radius but not in contact", "[case][contact]") {
+  // A block approaches a plate at 10 m/s; the gap (1.5 d0 between surfaces) stays larger than
+  // Eq. 21's reach for 1,000 steps (8 µs × 10 m/s = 0.66 d0), but the kernel (2h = 3.3 d0)
+  // spans it. CSPH: the plate stays stress-free (|σ| < 1 kPa, issue 3); RSPH: it is stressed
+  // through the kernel before any contact, the paper's ghost stress.
+  const double d0 = 2e-4 / 1.65, gap = 1.5 * d0;
+  for (const char* method : {"csph", "rsph"}) {
+    const json plate = {{"type", "box"}, {"min", {0.0, -1e-3}}, {"max", {3e-3, 0.0}}};
+    const json block = {{"type", "box"}, {"min", {0.0, gap}}, {"max", {2e-3, gap + 1e-3}}};
+    json sc = test::base_scene("axisymmetric", json::array({test::body("plate", plate), test::body("block", block, 0, -10)}), method);
+    Simulation sim(test::scene(sc));
+    for (int k = 0; k < 1000; ++k) sim.advance();
+    double smax = 0;
+    const auto& ps = sim.particles();
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.body[i] == 0) smax = std::max(smax, std::abs(ps.p[i]) + von_mises(ps.S[i]));
+    INFO(method << ": largest plate stress " << smax << " Pa");
+    if (std::string(method) == "csph") CHECK(smax < 1e3);
+    else CHECK(smax > 1e6);
+  }
+}
+
+TEST_CASE("a body sliding past another without penetration feels no force", "[case][contact]") {
+  // Surfaces 0.05 d0 apart: within Eq. 21's candidate reach (1.118 d0 between centres) but with
+  // no penetration (p = d0 − 1.05 d0 < 0), so no pair acts and the slider keeps its velocity.
+  const double d0 = 2e-4 / 1.65, gap = 0.05 * d0;
+  const json base = {{"type", "box"}, {"min", {-3e-3, -1e-3}}, {"max", {3e-3, 0.0}}};
+  const json slider = {{"type", "box"}, {"min", {-2.5e-3, gap}}, {"max", {-1.5e-3, gap + 6e-4}}};
+  json sc = test::base_scene("plane_strain", json::array({test::body("base", base), test::body("slider", slider, 20, 0)}));
+  Simulation sim(test::scene(sc));
+  int pairs = 0;
+  for (int k = 0; k < 500; ++k) {
+    sim.advance();
+    pairs = std::max(pairs, sim.contact()->active_pairs());
+  }
+  double dv = 0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().body[i] == 1) dv = std::max(dv, (sim.particles().v[i] - Vec2(20, 0)).norm());
+  INFO("largest velocity change of the slider " << dv << " m/s, most active pairs " << pairs);
+  CHECK(pairs == 0);
+  CHECK(dv < 1e-9);
+}
+
+TEST_CASE("glancing contact in plane strain conserves momentum and does not stick", "[case][contact]") {
+  // A disc strikes a block at 45°, 100 m/s. The pairwise penalty force (F_j = −F_i) conserves
+  // both momentum components to round-off; after the impact the disc leaves (no pair acts, and
+  // it moves away from the block).
+  const json block = {{"type", "box"}, {"min", {-4e-3, -2e-3}}, {"max", {4e-3, 0.0}}};
+  const double R = 1e-3, d0 = 2e-4 / 1.65;
+  const json disc = {{"type", "sphere"}, {"radius", R}, {"center", {-1.5e-3, R + 0.3 * d0}}};
+  const double v = 100.0 / std::sqrt(2.0);
+  json sc = test::base_scene("plane_strain", json::array({test::body("block", block), test::body("disc", disc, v, -v)}), "csph", 12e-6);
+  Simulation sim(test::scene(sc));
+  const auto& ps = sim.particles();
+  auto momentum = [&] {
+    Vec2 p(0, 0);
+    double abs = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) { p += ps.m[i] * ps.v[i]; abs += ps.m[i] * ps.v[i].norm(); }
+    return std::make_pair(p, abs);
+  };
+  const auto [p0, abs0] = momentum();
+  double drift = 0;
+  bool touched = false;
+  while (sim.time() < 12e-6) {
+    sim.advance();
+    REQUIRE(!sim.check());
+    touched = touched || sim.contact()->active_pairs() > 0;
+    drift = std::max(drift, (momentum().first - p0).norm() / abs0);
+  }
+  double vy = 0, m = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.body[i] == 1) { vy += ps.m[i] * ps.v[i][1]; m += ps.m[i]; }
+  vy /= m;
+  INFO("momentum drift " << drift << "; disc's mean v_y after " << sim.time() * 1e6 << " µs: " << vy << " m/s; pairs now " << sim.contact()->active_pairs());
+  CHECK(touched);
+  CHECK(drift < 1e-12);
+  CHECK(vy > 0.0);                               // rebounding, not stuck
+  CHECK(sim.contact()->active_pairs() == 0);
+}

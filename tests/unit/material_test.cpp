@@ -1,0 +1,117 @@
+// Material laws against independent evaluations: the Mie–Grüneisen EOS on its Hugoniot, the
+// Jaumann rate under rigid rotation, and the von Mises radial return on strain paths.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "material/eos_mie_gruneisen.h"
+#include "material/strength.h"
+
+using namespace csph;
+
+TEST_CASE("Mie–Grüneisen returns the Hugoniot pressure on its Hugoniot", "[unit][material]") {
+  // validation.md: on the Hugoniot P = ρ0·Us·up, ρ = ρ0·Us/(Us − up), e = up²/2, Us = C0 + S·up;
+  // the EOS of method.md §2 evaluated there returns P to round-off. Steel at up = 100 m/s:
+  // Us = 3790 m/s, P = 2.975 GPa; iron: 3766 m/s, 2.956 GPa.
+  struct Case { double rho0, c0, s, g0; };
+  for (const Case m : {Case{7850, 3600, 1.9, 1.7}, Case{7850, 3574, 1.92, 1.69}}) {
+    const MieGruneisen eos{m.rho0, m.c0, m.s, m.g0};
+    for (double up : {10.0, 100.0, 500.0, 1000.0}) {
+      const double us = m.c0 + m.s * up;
+      const double p = m.rho0 * us * up;
+      const double rho = m.rho0 * us / (us - up);
+      const auto r = eos.eval(rho, 0.5 * up * up);
+      INFO("up = " << up << ": P = " << r.p << ", Hugoniot " << p);
+      CHECK(r.p == Approx(p).epsilon(1e-12));
+      CHECK(r.valid);
+    }
+  }
+  const MieGruneisen steel{7850, 3600, 1.9, 1.7};
+  const double us = 3600 + 1.9 * 100;
+  CHECK(steel.eval(7850 * us / (us - 100), 5000).p == Approx(2.975e9).epsilon(1e-3));
+}
+
+TEST_CASE("Mie–Grüneisen sound speed is the derivative of its pressure", "[unit][material]") {
+  // c² = (∂P/∂ρ)_e + (P/ρ²)(∂P/∂e)_ρ, checked by central differences; at ρ0, e = 0: c = C0.
+  const MieGruneisen eos{7850, 3600, 1.9, 1.7};
+  CHECK(std::sqrt(eos.eval(7850, 0).c2) == Approx(3600).epsilon(1e-12));
+  for (double rho : {7000.0, 7850.0, 8200.0, 9500.0}) {
+    const double e = 2e4, dr = 1e-3, de = 1e-2;
+    const auto r = eos.eval(rho, e);
+    const double dpdr = (eos.eval(rho + dr, e).p - eos.eval(rho - dr, e).p) / (2 * dr);
+    const double dpde = (eos.eval(rho, e + de).p - eos.eval(rho, e - de).p) / (2 * de);
+    CHECK(r.c2 == Approx(dpdr + r.p / (rho * rho) * dpde).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("Jaumann rate: a rigid rotation turns the stress without changing its invariants",
+          "[unit][material]") {
+  // Rotation rate ω in the (r, z) plane: v_r = −ω z, v_z = ω r, so Ω_rz = (L_rz − L_zr)/2 = −ω
+  // and D = 0. Integrating dS/dt = ΩS − SΩ over an angle θ must give S' = Q S Qᵀ.
+  const double omega = 1e4, G = 80e9;
+  Sym4 S{300e6, -100e6, 50e6, -200e6};
+  const Sym4 S0 = S;
+  const int n = 20000;
+  const double theta = 0.3, dt = theta / omega / n;
+  for (int k = 0; k < n; ++k) {  // midpoint rule, second order
+    const Sym4 k1 = jaumann_rate(S, Sym4{}, -omega, G);
+    const Sym4 mid = S + (0.5 * dt) * k1;
+    S = S + dt * jaumann_rate(mid, Sym4{}, -omega, G);
+  }
+  const double c = std::cos(theta), s = std::sin(theta);
+  // Q = [[c, −s], [s, c]] rotates (r, z) counter-clockwise by θ.
+  const double rr = c * c * S0.rr - 2 * c * s * S0.rz + s * s * S0.zz;
+  const double zz = s * s * S0.rr + 2 * c * s * S0.rz + c * c * S0.zz;
+  const double rz = c * s * (S0.rr - S0.zz) + (c * c - s * s) * S0.rz;
+  CHECK(S.rr == Approx(rr).epsilon(1e-8));
+  CHECK(S.zz == Approx(zz).epsilon(1e-8));
+  CHECK(S.rz == Approx(rz).epsilon(1e-8));
+  CHECK(S.tt == Approx(S0.tt).epsilon(1e-12));
+  CHECK(von_mises(S) == Approx(von_mises(S0)).epsilon(1e-8));
+}
+
+namespace {
+// Deviatoric stress of a trial elastic step from a strain increment (no rotation).
+Sym4 elastic_step(const Sym4& S, const Sym4& de, double G) {
+  return S + 1.0 * jaumann_rate(S, de, 0.0, G);  // de plays D·dt with dt = 1
+}
+}  // namespace
+
+TEST_CASE("radial return lands on the yield surface along strain paths", "[unit][material]") {
+  // Independent evaluation: after every return σ_eq = Y0 + A ε̄pⁿ (Table 4 steel: Y0 600 MPa,
+  // A 275 MPa, n 0.36, G 77 GPa); no return below yield; ε̄p grows by (σ_eq* − σ_y)/(3G) to
+  // first order; stable at ε̄p = 0 where the hardening slope is infinite.
+  const double G = 77e9;
+  const PowerLawHardening hl{600e6, 275e6, 0.36};
+  for (int path = 0; path < 2; ++path) {
+    Sym4 S{};
+    double ep = 0.0;
+    // uniaxial strain along z (deviatoric part) or pure shear in (r, z)
+    const Sym4 step = path == 0 ? Sym4{0.0, 2e-5, 0.0, 0.0} : Sym4{0.0, 0.0, 1e-5, 0.0};
+    bool yielded_once = false;
+    for (int k = 0; k < 2000; ++k) {
+      S = elastic_step(S, step, G);
+      const double trial = von_mises(S);
+      const double ep_before = ep;
+      const ReturnResult r = radial_return(S, ep, G, hl);
+      if (!r.yielded) {
+        CHECK(trial <= hl.yield(ep) * (1 + 1e-12));
+        CHECK(ep == ep_before);
+        continue;
+      }
+      yielded_once = true;
+      CHECK(std::isfinite(ep));
+      CHECK(von_mises(S) == Approx(hl.yield(ep)).epsilon(1e-10));
+      CHECK(trial - 3 * G * (ep - ep_before) == Approx(hl.yield(ep)).epsilon(1e-9));
+    }
+    CHECK(yielded_once);
+    INFO("path " << path << ": final ε̄p " << ep);
+    CHECK(ep > 0.01);
+  }
+  // Perfect plasticity (A = 0) and linear hardening (n = 1).
+  for (const PowerLawHardening law : {PowerLawHardening{600e6, 0, 0.36}, PowerLawHardening{600e6, 2e9, 1.0}}) {
+    Sym4 S{0.0, 2e9, 0.0, -1e9};
+    double ep = 0.0;
+    radial_return(S, ep, G, law);
+    CHECK(von_mises(S) == Approx(law.yield(ep)).epsilon(1e-10));
+  }
+}
