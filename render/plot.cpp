@@ -848,8 +848,10 @@ std::string plot_profile(const PlotOptions& o) {
   const std::string ctitle = std::string(axi && axial ? "axial position " : "") + coord;
   style_axis(chart->GetAxis(vtkAxis::BOTTOM), axis_title(ctitle, "mm"), font);
   if (xe.hi > xe.lo) {
+    // Lines end at the frame; points (every particle) keep clear of it.
+    const double pad = near ? 0.0 : 0.03 * (xe.hi - xe.lo);
     chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-    chart->GetAxis(vtkAxis::BOTTOM)->SetRange(xe.lo, xe.hi);
+    chart->GetAxis(vtkAxis::BOTTOM)->SetRange(xe.lo - pad, xe.hi + pad);
   }
   set_padded_range(chart->GetAxis(vtkAxis::LEFT), ye);
   std::string ytitle = o.y.size() == 1 ? titles.front() : axis_title(base_field_name(o.y.front()), du.unit);

@@ -12,7 +12,8 @@ file(GLOB CSPH_CASE_TESTS CONFIGURE_DEPENDS cases/*.cpp)
 add_executable(csph_case_tests main.cpp ${CSPH_CASE_TESTS})
 target_link_libraries(csph_case_tests PRIVATE csph_solver Catch2::Catch2)
 target_include_directories(csph_case_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(csph_case_tests PRIVATE CSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(csph_case_tests PRIVATE CSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   CSPH_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
 add_test(NAME unit COMMAND csph_unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit")

@@ -181,6 +181,10 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   double first_contact = -1.0, last_contact = -1.0;
   double max_energy_err = 0.0;
   std::map<std::string, long> reasons;
+  // The energy balance closes to well under 1 % in a stable run; growth past half the initial
+  // energy means the step is above the stability limit even before anything turns NaN.
+  constexpr double kEnergyBlowUp = 0.5;
+  std::optional<double> energy_blowup;
   RunResult res;
   res.particles = sim.particles().size();
 
@@ -198,7 +202,11 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     if (force || sim.time() + eps >= next_hist) {
       const Energies en = sim.energies();
       history.row(en);
-      if (e_scale > 0) max_energy_err = std::max(max_energy_err, std::abs(en.total() - e0.total()) / e_scale);
+      if (e_scale > 0) {
+        const double err = std::abs(en.total() - e0.total()) / e_scale;
+        max_energy_err = std::max(max_energy_err, err);
+        if (err > kEnergyBlowUp && !energy_blowup) energy_blowup = err;
+      }
       while (next_hist <= sim.time() + eps) next_hist += scene.output.history_interval_s;
     }
     const double epsf = 1e-9 * scene.output.frame_interval_s;
@@ -237,6 +245,23 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     }
     const bool last = sim.time() >= t_end * (1.0 - 1e-12);
     outputs(last);
+    if (energy_blowup) {
+      res.status = "unstable";
+      res.exit_code = 3;
+      const auto& ps = sim.particles();
+      int fastest = 0;
+      for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.v[i].squaredNorm() > ps.v[fastest].squaredNorm()) fastest = int(i);
+      char msg[512];
+      std::snprintf(msg, sizeof msg,
+                    "run went unstable at step %ld, t = %.6g s: total energy changed by %.0f %% of the "
+                    "initial; fastest particle %d (body \"%s\", %.3g m/s). The step was %.3g s, limited by %s; "
+                    "try a smaller time.cfl or time.dt_s.",
+                    sim.step(), sim.time(), 100.0 * *energy_blowup, fastest,
+                    scene.bodies[ps.body[fastest]].name.c_str(), ps.v[fastest].norm(), lim.dt, lim.reason.c_str());
+      res.message = msg;
+      break;
+    }
     if (g_signal.load() != 0) {
       res.status = "interrupted";
       res.exit_code = 128 + g_signal.load();
@@ -249,8 +274,8 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
         last_print = w;
         const double frac = sim.time() / t_end;
         const double sps = sim.step() / std::max(w, 1e-9);
-        std::fprintf(stderr, "\r[csph] %5.1f %%  t = %.4g s  step %ld  %.0f steps/s  ETA %s   ",
-                     100.0 * frac, sim.time(), sim.step(), sps,
+        std::fprintf(stderr, "\r[csph] %5.1f %%  t = %.4g s  step %ld  dt %.3g s (%s)  %.0f steps/s  ETA %s   ",
+                     100.0 * frac, sim.time(), sim.step(), lim.dt, lim.reason.c_str(), sps,
                      clock_text(frac > 0 ? w * (1.0 - frac) / frac : -1).c_str());
         std::fflush(stderr);
       }

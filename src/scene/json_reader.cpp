@@ -52,6 +52,11 @@ bool JsonNode::has(const std::string& key) const {
   return j_->is_object() && j_->contains(key);
 }
 
+bool JsonNode::is_null(const std::string& key) const {
+  const json* j = has(key) ? get(key) : nullptr;
+  return j && j->is_null();
+}
+
 std::vector<std::string> JsonNode::keys() const {
   std::vector<std::string> out;
   if (j_->is_object())

@@ -41,6 +41,9 @@ class JsonNode {
 
   const std::string& path() const { return path_; }
   bool has(const std::string& key) const;
+  // True if the key is present with the value null (marks it read): lets `--set key=null`
+  // remove an optional value, e.g. --set time.dt_s=null to switch to CFL steps.
+  bool is_null(const std::string& key) const;
   bool is_object() const { return j_->is_object(); }
   bool is_array() const { return j_->is_array(); }
   std::size_t size() const { return j_->size(); }

@@ -118,7 +118,7 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
 
   const JsonNode time = root.at("time");
   sc.end_s = time.number("end_s", std::nullopt, Bounds::positive(1e3));
-  if (time.has("dt_s")) {
+  if (time.has("dt_s") && !time.is_null("dt_s")) {
     sc.dt_s = time.number("dt_s", std::nullopt, Bounds::positive(1.0));
     if (time.has("cfl"))
       time.fail("cfl", "either time.dt_s (fixed step) or time.cfl, not both", nullptr);

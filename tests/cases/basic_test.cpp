@@ -1,8 +1,11 @@
 // Whole-scene basics: a body at rest stays at rest, a translating body keeps its shape.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "cases/scene_support.h"
+#include "run/driver.h"
 #include "sim/simulation.h"
 
 using namespace csph;
@@ -42,4 +45,37 @@ TEST_CASE("a body in uniform translation keeps its shape", "[case][basic]") {
     CHECK(worst < 1e-12);
     CHECK(stress < 1e-3);
   }
+}
+
+TEST_CASE("a step far above the stability limit stops the run as unstable, keeping its outputs",
+          "[case][basic]") {
+  // Measured on the rod at h = 0.2 mm: CFL 1.0 is stable (energy error 3e-4), 2.0 is not.
+  // The run must stop with status "unstable", exit code 3, a message naming step, time and a
+  // particle, and leave every frame written so far listed in frames.pvd.
+  const std::string dir = std::string(CSPH_BINARY_DIR) + "/unstable_run";
+  std::filesystem::remove_all(dir);
+  SceneDesc sc = load_scene(std::string(CSPH_SOURCE_DIR) + "/configs/rod_impact.json",
+                            {"resolution.h=2e-4", "time.dt_s=null", "time.cfl=2.0", "time.end_s=1.2e-5",
+                             "output.render.enabled=false"});
+  Simulation sim(sc);
+  prepare_output_dir(dir, false);
+  RunOptions opt;
+  opt.out_dir = dir;
+  opt.quiet = true;
+  const RunResult r = run_scene(sim, opt);
+  INFO(r.message);
+  CHECK(r.status == "unstable");
+  CHECK(r.exit_code == 3);
+  CHECK(r.message.find("step") != std::string::npos);
+  CHECK(r.message.find("particle") != std::string::npos);
+  std::ifstream pvd(dir + "/frames.pvd");
+  std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  int listed = 0;
+  for (std::size_t p = text.find("<DataSet"); p != std::string::npos; p = text.find("<DataSet", p + 1)) ++listed;
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/vtp")) files += e.path().extension() == ".vtp";
+  CHECK(listed >= 1);
+  CHECK(listed == files);
+  std::ifstream summary(dir + "/summary.json");
+  CHECK(nlohmann::json::parse(summary)["status"] == "unstable");
 }
