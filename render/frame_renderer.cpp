@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "render/colormap.h"
@@ -454,18 +455,28 @@ struct FrameRenderer::Impl {
     const double h = window.height();
     style_text(bar->GetTitleTextProperty(), title_font, false);
     bar->GetTitleTextProperty()->SetJustificationToCentered();
-    style_text(bar->GetLabelTextProperty(), static_cast<int>(0.85 * font), false);
-    style_text(bar->GetAnnotationTextProperty(), static_cast<int>(0.85 * font), false);
+    // Tick labels (and flag annotations) shrunk to fit beside the bar: about 0.55 of the strip.
+    const double* range = lut->GetRange();
+    const std::vector<double> ticks = nice_ticks(range[0], range[1]);
+    std::size_t label_chars = is_flag ? 6 : 1;  // "intact", "failed"
+    for (double t : ticks) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.4g", t);
+      label_chars = std::max(label_chars, std::strlen(buf));
+    }
+    const int label_font = std::max(
+        9, std::min(static_cast<int>(0.85 * font), static_cast<int>(0.55 * bar_w / (0.62 * label_chars))));
+    style_text(bar->GetLabelTextProperty(), label_font, false);
+    style_text(bar->GetAnnotationTextProperty(), label_font, false);
     bar->GetPositionCoordinate()->SetValue(0.10, 0.08);
-    bar->SetPosition2(0.85, 0.84);
+    bar->SetPosition2(0.85, 0.82);
     bar->SetBarRatio(std::min(0.45, 0.22 * 150.0 / std::max(bar_w, 1)));
     bar->SetMaximumWidthInPixels(bar_w);
     bar->SetMaximumHeightInPixels(static_cast<int>(h));
     bar->SetDrawAnnotations(is_flag);
     bar->SetDrawTickLabels(!is_flag);
-    const double* r = lut->GetRange();
     tick_values->Reset();
-    for (double t : nice_ticks(r[0], r[1])) tick_values->InsertNextValue(t);
+    for (double t : ticks) tick_values->InsertNextValue(t);
     bar->SetCustomLabels(tick_values);
     bar->SetUseCustomLabels(!is_flag && tick_values->GetNumberOfTuples() >= 2);
   }
@@ -493,7 +504,9 @@ struct FrameRenderer::Impl {
     }
 
     const int W = window.width(), H = window.height();
-    const int font = std::max(11, static_cast<int>(std::lround(H / 34.0)));
+    // Text scales with the height, but a tall narrow frame (a portrait of a slender rod) must
+    // not get letters too big for its width.
+    const int font = std::max(11, static_cast<int>(std::lround(std::min<double>(H, 1.2 * W) / 34.0)));
     const int bar_w = std::clamp(static_cast<int>(std::lround(0.13 * W)), 110, 260);
     const std::size_t n = in.size() + (photo_panel ? 1 : 0);
     const int pw = (W - bar_w) / static_cast<int>(n);

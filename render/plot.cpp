@@ -456,25 +456,35 @@ struct TheoryLine {
   double xs = 1.0, ys = 1.0;
 };
 
-// Draws the distinct theory lines, labelled "<what> (1D theory)", or "<run>: <what> (1D theory)"
-// where runs disagree; `one_entry` keeps a single legend entry "1D theory".
+// Draws each distinct theory line once. A single line is labelled "1D theory"; several are
+// labelled "<what> (1D theory)" by the first column or field they belong to, with the run's
+// label in front where runs disagree on one column. `one_entry` keeps a single legend entry.
 void draw_theory(vtkChartXY* chart, const std::vector<TheoryLine>& lines, bool one_entry) {
   std::vector<const TheoryLine*> unique;
   for (const auto& l : lines)
-    if (std::none_of(unique.begin(), unique.end(),
-                     [&](const TheoryLine* u) { return u->what == l.what && u->x == l.x && u->y == l.y; }))
+    if (std::none_of(unique.begin(), unique.end(), [&](const TheoryLine* u) {
+          return u->corner == l.corner && u->x == l.x && u->y == l.y && u->xs == l.xs && u->ys == l.ys;
+        }))
       unique.push_back(&l);
   std::map<std::string, int> per_what;
   for (const auto* u : unique) ++per_what[u->what];
   bool first = true;
   for (const auto* u : unique) {
-    const std::string label =
-        one_entry ? "1D theory" : (per_what[u->what] > 1 ? u->run + ": " : "") + u->what + " (1D theory)";
+    const std::string label = one_entry || unique.size() == 1
+                                  ? "1D theory"
+                                  : (per_what[u->what] > 1 ? u->run + ": " : "") + u->what + " (1D theory)";
     vtkPlot* t = add_line(chart, label, u->x, u->y, u->xs, u->ys, kTheoryColor, true);
     chart->SetPlotCorner(t, u->corner);
     if (one_entry && !first) t->SetLegendVisibility(false);
     first = false;
   }
+}
+
+// Refuses an output path whose directory does not exist (before any drawing).
+void check_out_dir(const std::string& path, const char* what) {
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent))
+    throw std::runtime_error(std::string(what) + " " + path + ": no directory " + parent.string());
 }
 
 }  // namespace
@@ -530,6 +540,10 @@ std::string plot_history(const PlotOptions& o) {
   if (units.size() > 2)
     throw std::runtime_error("the --y columns have " + std::to_string(units.size()) +
                              " different units; a plot shows at most two");
+
+  const std::string out =
+      o.out.empty() ? (fs::path(dirs.front()) / ("plot_" + o.y.front() + ".png")).string() : o.out;
+  check_out_dir(out, "--out");
 
   const ColumnUnit xu = column_unit(o.x);
   const int font = std::max(11, o.height / 36);
@@ -619,8 +633,6 @@ std::string plot_history(const PlotOptions& o) {
   place_legend(chart, o.legend, font);
   set_title(chart, o.title, font);
 
-  const std::string out =
-      o.out.empty() ? (fs::path(dirs.front()) / ("plot_" + o.y.front() + ".png")).string() : o.out;
   cw.window.render_to_png(out);
   std::cout << "csph plot: wrote " << out << '\n';
   return out;
@@ -767,6 +779,11 @@ std::string plot_profile(const PlotOptions& o) {
     titles.push_back(f->title);
   }
   const DisplayUnit du = display_unit(si_unit);
+  std::ostringstream stem;
+  stem << "profile_" << safe_file_part(o.y.front()) << "_" << std::setprecision(4) << t * 1e6 << "us.png";
+  const std::string out = o.out.empty() ? (fs::path(dirs.front()) / stem.str()).string() : o.out;
+  check_out_dir(out, "--out");
+  if (!o.csv.empty()) check_out_dir(o.csv, "--csv");
 
   const int font = std::max(11, o.height / 36);
   ChartWindow cw(o.width, o.height);
@@ -877,9 +894,6 @@ std::string plot_profile(const PlotOptions& o) {
   }
   set_title(chart, title, font);
 
-  std::ostringstream stem;
-  stem << "profile_" << safe_file_part(o.y.front()) << "_" << std::setprecision(4) << t * 1e6 << "us.png";
-  const std::string out = o.out.empty() ? (fs::path(dirs.front()) / stem.str()).string() : o.out;
   cw.window.render_to_png(out);
   if (csv.is_open()) {
     csv.close();

@@ -79,8 +79,9 @@ RSPH_DIR=$RUNS/rod_rsph
   --ylabel "axial velocity v_z [m/s]" --legend top-left \
   --out "$MEDIA/rod_velocity_profile_12us.png" --csv "$RUNS/rod_velocity_profile_12us.csv"
 
-# A rendered frame: pressure of the CSPH run at 6 µs, one colour range over the whole run.
-"$CSPH" render "$CSPH_DIR" --field pressure
+# A rendered frame: pressure of the CSPH run at 6 µs. Portrait (the rods are 40 mm by 2 mm), and
+# a fixed ±200 MPa range: the run's own min/max is set by a few particles at the contact face.
+"$CSPH" render "$CSPH_DIR" --field pressure --range -2e8 2e8 --size 560x1280
 frame=$(awk -v t=6e-6 '
   /<DataSet/ { if (match($0, /timestep="[^"]*"/)) {
       ts = substr($0, RSTART + 10, RLENGTH - 11) + 0; d = ts - t; if (d < 0) d = -d;

@@ -61,6 +61,10 @@ class History {
  public:
   History(const std::string& path, const Simulation& sim, const std::vector<int>& probes)
       : sim_(sim), probes_(probes) {
+    for (int i : probes) x0_.push_back(sim.particles().x[i]);
+    const auto& mods = sim.modules();
+    plastic_ = std::find(mods.begin(), mods.end(), "plasticity_von_mises") != mods.end();
+    fracture_ = std::find(mods.begin(), mods.end(), "fracture_pmin") != mods.end();
     out_.open(path, std::ios::out | std::ios::trunc);
     if (!out_) throw IoError(path + ": cannot write");
     std::ostringstream h;
@@ -70,8 +74,10 @@ class History {
       h << "," << b.name << ".mean_vz_mps," << b.name << ".momentum_z_kgmps";
     for (const auto& p : sim.scene().probes)
       h << ",probe." << p.name << ".vz_mps,probe." << p.name << ".vr_mps,probe." << p.name
-        << ".stress_zz_Pa,probe." << p.name << ".pressure_Pa";
+        << ".stress_zz_Pa,probe." << p.name << ".pressure_Pa,probe." << p.name << ".uz_m";
     if (sim.contact()) h << ",contact_force_N,contact_pairs";
+    if (plastic_) h << ",plastic_J,max_plastic_strain";
+    if (fracture_) h << ",failed_count";
     out_ << h.str() << "\n";
     out_.flush();
   }
@@ -91,12 +97,18 @@ class History {
       mom[ps.body[i]] += ps.m[i] * ps.v[i][1];
     }
     for (std::size_t b = 0; b < nb; ++b) r << "," << fmt17(mom[b] / mass[b]) << "," << fmt17(mom[b]);
-    for (int i : probes_)
+    for (std::size_t k = 0; k < probes_.size(); ++k) {
+      const int i = probes_[k];
       r << "," << fmt17(ps.v[i][1]) << "," << fmt17(ps.v[i][0]) << "," << fmt17(-ps.p[i] + ps.S[i].zz)
-        << "," << fmt17(ps.p[i]);
+        << "," << fmt17(ps.p[i]) << "," << fmt17(ps.x[i][1] - x0_[k][1]);
+    }
     if (sim_.contact())
       r << "," << fmt17(nb > 1 ? sim_.contact()->axial_force_on(1) : 0.0) << ","
         << sim_.contact()->active_pairs();
+    if (plastic_)
+      r << "," << fmt17(en.plastic) << ","
+        << fmt17(*std::max_element(ps.plastic_strain.begin(), ps.plastic_strain.end()));
+    if (fracture_) r << "," << std::count(ps.failed.begin(), ps.failed.end(), 1);
     out_ << r.str() << "\n";
     out_.flush();
     if (!out_) throw IoError("history.csv: write failed (disk full?)");
@@ -105,6 +117,8 @@ class History {
  private:
   const Simulation& sim_;
   std::vector<int> probes_;
+  std::vector<Vec2> x0_;
+  bool plastic_ = false, fracture_ = false;
   std::ofstream out_;
 };
 
@@ -127,6 +141,39 @@ std::vector<int> locate_probes(const Simulation& sim) {
     idx.push_back(best);
   }
   return idx;
+}
+
+// DIR/profile_<body>.csv: the body's deformed outline as an upper and a lower surface, z of the
+// highest and lowest particle in each radial bin one spacing wide (r, z in mm) — for a plate,
+// its outer and inner surfaces, ready for `csph compare --profile`.
+void write_profiles(const Simulation& sim, const fs::path& dir) {
+  const auto& ps = sim.particles();
+  for (std::size_t b = 0; b < sim.scene().bodies.size(); ++b) {
+    double dmax = 0, xmin = 1e300, xmax = -1e300;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.body[i] == int(b)) {
+        dmax = std::max(dmax, ps.spacing[i]);
+        xmin = std::min(xmin, ps.x[i][0]);
+        xmax = std::max(xmax, ps.x[i][0]);
+      }
+    if (dmax <= 0) continue;
+    const int nbin = int((xmax - xmin) / dmax) + 1;
+    std::vector<double> hi(nbin, -1e300), lo(nbin, 1e300), rsum(nbin, 0.0);
+    std::vector<int> cnt(nbin, 0);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.body[i] != int(b)) continue;
+      const int k = std::min(nbin - 1, int((ps.x[i][0] - xmin) / dmax));
+      hi[k] = std::max(hi[k], ps.x[i][1]);
+      lo[k] = std::min(lo[k], ps.x[i][1]);
+      rsum[k] += ps.x[i][0];
+      ++cnt[k];
+    }
+    std::ostringstream o;
+    o << "r_mm,z_upper_mm,z_lower_mm\n";
+    for (int k = 0; k < nbin; ++k)
+      if (cnt[k]) o << fmt17(1e3 * rsum[k] / cnt[k]) << "," << fmt17(1e3 * hi[k]) << "," << fmt17(1e3 * lo[k]) << "\n";
+    write_file_atomic((dir / ("profile_" + sim.scene().bodies[b].name + ".csv")).string(), o.str());
+  }
 }
 
 }  // namespace
@@ -302,6 +349,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   s["energy"] = {{"initial_J", e0.total()},      {"final_J", en.total()},
                  {"kinetic_J", en.kinetic},      {"internal_J", en.internal},
                  {"contact_stored_J", en.contact}, {"contact_damped_J", en.damped},
+                 {"plastic_work_J", en.plastic},
                  {"relative_error", e_scale > 0 ? std::abs(en.total() - e0.total()) / e_scale : 0.0},
                  {"max_relative_error", max_energy_err}};
   s["momentum_z_kgmps"] = {{"final", sim.momentum_z()}, {"abs_sum", sim.abs_momentum_z()}};
@@ -314,6 +362,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   s["timers_s"] = {{"neighbors", tm.neighbors}, {"material", tm.material}, {"continuum", tm.continuum},
                    {"contact", tm.contact},     {"update", tm.update}};
   s["frames"] = frames.size();
+  write_profiles(sim, dir);
   write_file_atomic((dir / "summary.json").string(), s.dump(2) + "\n");
   return res;
 }

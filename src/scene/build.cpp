@@ -155,12 +155,16 @@ ParticleSet build_particles(const SceneDesc& sc) {
     for (const auto& bc : sc.bodies[b].boundaries) {
       if (bc.type != "clamped_rim") continue;
       const ShapeDesc& s = sc.bodies[b].shape;
-      const double rout = s.type == "box" ? s.max[0] : s.center[0] + s.radius;
-      for (std::size_t i = 0; i < ps.size(); ++i)
-        if (ps.body[i] == int(b) && std::abs(ps.x[i][0]) > rout - bc.width) {
+      // Distance from the rim: axisymmetric, to the outer radius; plane strain, to either side.
+      const Rect r = rect_of(s, sc.geometry);
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        const double x = ps.x[i][0];
+        const double to_rim = axi ? r.x1 - x : std::min(r.x1 - x, x - r.x0);
+        if (ps.body[i] == int(b) && to_rim < bc.width) {
           ps.fixed[i] = 1;
           ps.v[i] = Vec2(0, 0);
         }
+      }
     }
   return ps;
 }

@@ -213,6 +213,22 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
     }
   }
 
+  if (auto walls = root.child("walls")) {
+    if (!walls->is_array()) root.fail("walls", "an array", nullptr);
+    for (std::size_t k = 0; k < walls->size(); ++k) {
+      const JsonNode w = (*walls)[k];
+      WallDesc wd;
+      wd.name = w.string("name", "wall" + std::to_string(k));
+      wd.point = w.vec2("point", std::nullopt, Bounds::range(-1e3, 1e3));
+      wd.normal = w.vec2("normal", std::nullopt, Bounds::range(-1e3, 1e3));
+      if (!(wd.normal.norm() > 0)) w.fail("normal", "a non-zero vector", nullptr);
+      wd.normal.normalize();
+      if (sc.geometry == Geometry::axisymmetric && std::abs(wd.normal[0]) > 1e-12)
+        w.fail("normal", "an axial normal [0, ±1] in axisymmetric geometry (a wall is a plane z = const)", nullptr);
+      sc.walls.push_back(wd);
+    }
+  }
+
   const JsonNode out = root.at("output");
   sc.output.history_interval_s =
       out.number("history_interval_s", sc.end_s / 1000.0, Bounds::positive(kHuge));

@@ -77,6 +77,14 @@ struct ProbeDesc {
   int body = -1;  // restrict to one body (index), or -1: nearest particle of any body
 };
 
+// A rigid, frictionless planar wall: particles may not cross the plane through `point` with
+// outward unit normal `normal` (pointing into the half-space the bodies occupy).
+struct WallDesc {
+  std::string name;
+  Vec2 point{0.0, 0.0};
+  Vec2 normal{0.0, 1.0};
+};
+
 struct ContactDesc {
   std::string method = "csph";      // "csph" | "rsph" | "none"
   double boundary_threshold = 0.88; // s_b: colour sum below it marks a boundary particle
@@ -127,6 +135,7 @@ struct SceneDesc {
   std::vector<MaterialDesc> materials;
   std::vector<BodyDesc> bodies;
   std::vector<ProbeDesc> probes;
+  std::vector<WallDesc> walls;
   OutputDesc output;
 
   nlohmann::json resolved;  // the scene as run, every default filled in

@@ -75,6 +75,10 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   } else if (multi && scene_.contact.method == "rsph") {
     modules_.push_back("contact_rsph_kernel");
   }
+  if (!scene_.walls.empty()) modules_.push_back("rigid_wall");
+  bool clamped = false;
+  for (std::size_t i = 0; i < ps_.size(); ++i) clamped = clamped || ps_.fixed[i];
+  if (clamped) modules_.push_back("clamped_boundary");
 
   for (std::size_t i = 0; i < ps_.size(); ++i)
     max_initial_speed_ = std::max(max_initial_speed_, ps_.v[i].norm());
@@ -155,6 +159,24 @@ void Simulation::evaluate() {
   apply_boundary_conditions();
 }
 
+void Simulation::apply_walls() {
+  // Rigid frictionless walls: a particle closer than half its spacing to the plane is put back
+  // on that distance and loses the velocity component into the wall (the wall takes the
+  // momentum; it does no work).
+  const int n = int(ps_.size());
+  for (const WallDesc& w : scene_.walls) {
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const double dist = (ps_.x[i] - w.point).dot(w.normal);
+      const double R = 0.5 * ps_.spacing[i];
+      if (dist >= R) continue;
+      ps_.x[i] += (R - dist) * w.normal;
+      const double vn = ps_.v[i].dot(w.normal);
+      if (vn < 0.0) ps_.v[i] -= vn * w.normal;
+    }
+  }
+}
+
 void Simulation::apply_boundary_conditions() {
   const int n = int(ps_.size());
   for (int i = 0; i < n; ++i)
@@ -211,16 +233,23 @@ const StepLimit& Simulation::advance() {
   t_ += dt;
   evaluate();
   t0 = now();
-#pragma omp parallel for schedule(static)
+  double wp = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : wp)
   for (int i = 0; i < n; ++i) {
     ps_.v[i] = vh_[i] + hdt * ps_.dv[i];
     ps_.rho[i] = rhoh_[i] + hdt * ps_.drho[i];
     ps_.e[i] = eh_[i] + hdt * ps_.de[i];
     ps_.S[i] = Sh_[i] + hdt * ps_.dS[i];
     const BodyModel& bm = models_[ps_.body[i]];
-    if (bm.plastic && !(ps_.failed[i] && !bm.failed_keeps_deviatoric))
-      radial_return(ps_.S[i], ps_.plastic_strain[i], bm.G, bm.hardening);
+    if (bm.plastic && !(ps_.failed[i] && !bm.failed_keeps_deviatoric)) {
+      const double ep0 = ps_.plastic_strain[i];
+      if (radial_return(ps_.S[i], ps_.plastic_strain[i], bm.G, bm.hardening).yielded)
+        // Plastic work σ_y·Δε̄p·V (it is already in e through σ:D; tallied for the balance).
+        wp += bm.hardening.yield(ps_.plastic_strain[i]) * (ps_.plastic_strain[i] - ep0) * ps_.m[i] / ps_.rho[i];
+    }
   }
+  plastic_work_ += wp;
+  if (!scene_.walls.empty()) apply_walls();
   update_material();
   timers_.update += now() - t0;
   if (contact_) damped_energy_ += dt * contact_->damping_power();
@@ -259,6 +288,7 @@ Energies Simulation::energies() const {
   en.internal = ie;
   if (contact_) en.contact = contact_->stored_energy();
   en.damped = damped_energy_;
+  en.plastic = plastic_work_;
   return en;
 }
 

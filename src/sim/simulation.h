@@ -48,6 +48,7 @@ struct Energies {
   double kinetic = 0.0, internal = 0.0;
   double contact = 0.0;  // stored in the penalty springs
   double damped = 0.0;   // taken by the contact's rate (dashpot) term so far
+  double plastic = 0.0;  // plastic work so far (part of `internal`)
   double total() const { return kinetic + internal + contact + damped; }
 };
 
@@ -113,6 +114,8 @@ class Simulation {
   long step_ = 0;
   double max_initial_speed_ = 0.0;
   double damped_energy_ = 0.0;
+  double plastic_work_ = 0.0;
+  void apply_walls();
   Timers timers_;
   // half-step state
   std::vector<Vec2> vh_;
