@@ -139,6 +139,10 @@ void add_compare(CLI::App& app) {
                   "Digitised shape overlaid on the simulated panels: CSV with header r_mm,z_mm")
       ->check(CLI::ExistingFile)
       ->type_name("SHAPE.csv");
+  cmd->add_option("--label", st->options.labels,
+                  "Title of a run's panel instead of its name; give one per run, in order")
+      ->allow_extra_args(false)
+      ->type_name("NAME");
   cmd->add_option("--panel-height", st->options.panel_height, "Height of the figure in pixels")
       ->capture_default_str();
   cmd->add_flag("--no-mirror", st->no_mirror, "Draw axisymmetric runs as the half plane r >= 0 only");
@@ -146,7 +150,7 @@ void add_compare(CLI::App& app) {
       std::string(
           "Each run shows its frame nearest T (the command refuses a run with no frame within half its "
           "output interval of T) and is labelled with its name (\"name\" in DIR/scene.json, else the "
-          "directory name). The colour range spans the field over all panels; the region holds all "
+          "directory name) or its --label. The colour range spans the field over all panels; the region holds all "
           "bodies. Runs of different geometries (axisymmetric, plane_strain) are refused. The photograph "
           "is centred in its panel at MM_PER_PX; the profile is mirrored like the particles.\n") +
       kFieldHelp +
@@ -168,6 +172,7 @@ void add_plot(CLI::App& app) {
     PlotOptions options;
     std::string size = "1280x720";
     std::string profile_at;
+    std::vector<double> yrange;
     bool near_axis = false, all_particles = false;
   };
   auto st = std::make_shared<State>();
@@ -225,6 +230,9 @@ void add_plot(CLI::App& app) {
       ->check(CLI::IsMember({"top-right", "top-left", "top", "bottom-right", "bottom-left", "bottom"}))
       ->capture_default_str()
       ->type_name("WHERE");
+  cmd->add_option("--yrange", st->yrange, "Range of the vertical (left) axis, in its display unit (MPa for Pa)")
+      ->expected(2)
+      ->type_name("MIN MAX");
   cmd->add_option("--size", st->size, "Figure size in pixels")->type_name("WxH")->capture_default_str();
   cmd->footer(
       std::string(
@@ -261,6 +269,7 @@ void add_plot(CLI::App& app) {
     guarded("plot", [&] {
       PlotOptions o = st->options;
       std::tie(o.width, o.height) = parse_size(st->size);
+      if (st->yrange.size() == 2) o.yrange = std::array<double, 2>{st->yrange[0], st->yrange[1]};
       if (at->count()) {
         o.profile_at_s = parse_time(st->profile_at);
         if (xopt->count()) throw std::runtime_error("--x does not apply with --profile-at (the axis is --along)");

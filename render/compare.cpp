@@ -168,7 +168,11 @@ void compare_runs(const CompareOptions& o) {
   spec.view = with_margin(*view, 0.08);
 
   std::vector<Panel> panels;
-  for (std::size_t i = 0; i < snaps.size(); ++i) panels.push_back({&snaps[i], runs[i].name, profile});
+  if (!o.labels.empty() && o.labels.size() != runs.size())
+    throw std::runtime_error("--label given " + std::to_string(o.labels.size()) + " times for " +
+                             std::to_string(runs.size()) + " runs (give one per run, in order)");
+  for (std::size_t i = 0; i < snaps.size(); ++i)
+    panels.push_back({&snaps[i], o.labels.empty() ? runs[i].name : o.labels[i], profile});
   std::optional<PhotoPanel> photo;
   if (o.experiment) photo = PhotoPanel{*o.experiment, o.mm_per_px * 1e-3, "experiment"};
 

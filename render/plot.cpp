@@ -359,6 +359,15 @@ void set_padded_range(vtkAxis* axis, const Extent& e) {
   axis->SetRange(lo, hi);
 }
 
+// The range asked for with --yrange, if any.
+void set_fixed_range(vtkAxis* axis, const std::optional<std::array<double, 2>>& range) {
+  if (!range) return;
+  if (!((*range)[1] > (*range)[0]) || !std::isfinite((*range)[0]) || !std::isfinite((*range)[1]))
+    throw std::runtime_error("--yrange MIN MAX needs MIN < MAX");
+  axis->SetBehavior(vtkAxis::FIXED);
+  axis->SetRange((*range)[0], (*range)[1]);
+}
+
 void style_axis(vtkAxis* axis, const std::string& title, int font) {
   axis->SetTitle(title);
   style_text(axis->GetTitleProperties(), font);
@@ -622,6 +631,7 @@ std::string plot_history(const PlotOptions& o) {
   }
   for (std::size_t g = 0; g < units.size(); ++g) {
     set_padded_range(chart->GetAxis(g == 0 ? vtkAxis::LEFT : vtkAxis::RIGHT), extents[g]);
+    if (g == 0) set_fixed_range(chart->GetAxis(vtkAxis::LEFT), o.yrange);
     std::string quantity = generic_quantity(units[g]);
     if (count_per_unit[units[g]] == 1)
       for (const auto& y : o.y)
@@ -871,6 +881,7 @@ std::string plot_profile(const PlotOptions& o) {
     chart->GetAxis(vtkAxis::BOTTOM)->SetRange(xe.lo - pad, xe.hi + pad);
   }
   set_padded_range(chart->GetAxis(vtkAxis::LEFT), ye);
+  set_fixed_range(chart->GetAxis(vtkAxis::LEFT), o.yrange);
   std::string ytitle = o.y.size() == 1 ? titles.front() : axis_title(base_field_name(o.y.front()), du.unit);
   if (!o.ylabel.empty()) ytitle = o.ylabel;
   style_axis(chart->GetAxis(vtkAxis::LEFT), ytitle, font);

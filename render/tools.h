@@ -49,6 +49,7 @@ struct CompareOptions {
   std::optional<std::string> experiment;  // photograph shown as a last panel
   double mm_per_px = 0.0;                 // its scale
   std::optional<std::string> profile;     // CSV of r_mm,z_mm overlaid on simulated panels
+  std::vector<std::string> labels;        // panel titles, one per run (default: the run names)
   bool mirror_axis = true;
   int panel_height = 720;
 };
@@ -80,6 +81,7 @@ struct PlotOptions {
   std::string title;   // chart title (default none; the profile time in profile mode)
   std::string ylabel;  // left axis title (default from the columns / field)
   std::string legend = "top-right";  // top-right, top-left, bottom-right, bottom-left, top, bottom
+  std::optional<std::array<double, 2>> yrange;  // left axis range in display units (m/s, MPa, …)
   int width = 1280;
   int height = 720;
 

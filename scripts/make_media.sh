@@ -70,7 +70,7 @@ RSPH_DIR=$RUNS/rod_rsph
 "$CSPH" plot "$CSPH_DIR" "$RSPH_DIR" --label CSPH --label RSPH \
   --y left.mean_vz_mps --y right.mean_vz_mps --theory rod1d \
   --title "Rod impact: mean axial velocity of each rod, RSPH vs CSPH (paper Fig. 8)" \
-  --ylabel "mean axial velocity [m/s]" --legend bottom-left \
+  --ylabel "mean axial velocity of the rod [m/s]" --legend bottom-left --yrange -20 12 \
   --out "$MEDIA/rod_mean_velocity_rsph_vs_csph.png"
 
 # Paper Fig. 9: axial velocity along the axis at 12 µs, both runs (points also as CSV).
@@ -91,7 +91,7 @@ cp "$CSPH_DIR/png/pressure_$frame.png" "$MEDIA/rod_pressure_csph_6us.png"
 echo "csph render: copied $CSPH_DIR/png/pressure_$frame.png to $MEDIA/rod_pressure_csph_6us.png"
 
 # RSPH and CSPH side by side at 10 µs, after the CSPH rods have separated.
-"$CSPH" compare "$RSPH_DIR" "$CSPH_DIR" --time 10us --field velocity.z \
+"$CSPH" compare "$RSPH_DIR" "$CSPH_DIR" --label RSPH --label CSPH --time 10us --field velocity.z \
   --out "$MEDIA/rod_compare_rsph_csph_10us.png"
 
 # The numbers behind the figures.

@@ -175,6 +175,11 @@ TEST_CASE("history plots overlay several runs, with the mean-velocity theory", "
                  "CSPH"}) == 2);
   CHECK(run_cli({"plot", csph_dir.string(), "--y", "left.mean_vz_mps", "--csv", "x.csv"}) == 2);
   CHECK(run_cli({"plot", csph_dir.string(), "--y", "left.mean_vz_mps", "--legend", "middle"}) != 0);
+  CHECK(run_cli({"plot", csph_dir.string(), "--y", "left.mean_vz_mps", "--yrange", "-20", "12", "--out",
+                 out.string()}) == 0);
+  CHECK(run_cli({"plot", csph_dir.string(), "--y", "left.mean_vz_mps", "--yrange", "5", "1"}) == 2);
+  CHECK(run_cli({"plot", csph_dir.string(), "--y", "left.mean_vz_mps", "--out",
+                 (csph_dir / "no_such_dir" / "f.png").string()}) == 2);
 }
 
 TEST_CASE("the mid-rod stress theory is drawn for a probe's stress column", "[render][plot]") {
@@ -328,4 +333,25 @@ TEST_CASE("profiles with the 1D rod theory along both rods", "[render][plot][pro
   o.y = {"velocity.z"};
   o.profile_at_s = 2e-6;
   CHECK_THROWS_WITH(plot_profile(o), Catch::Contains("rsph"));
+}
+
+TEST_CASE("compare panels take --label titles, one per run", "[render][compare]") {
+  no_display();
+  const fs::path a = make_rod_run("cmp_label_a", rod_scene_json("rod_impact", "csph"));
+  const fs::path b = make_rod_run("cmp_label_b", rod_scene_json("rod_impact", "rsph"));
+  const std::string out = (temp_dir("cmp_label_out") / "cmp.png").string();
+  CompareOptions o;
+  o.dirs = {a.string(), b.string()};
+  o.time_s = 1e-6;
+  o.field = "velocity.z";
+  o.out = out;
+  o.panel_height = 300;
+  o.labels = {"CSPH"};
+  CHECK_THROWS_WITH(compare_runs(o), Catch::Contains("--label"));
+  CHECK_FALSE(fs::exists(out));
+  o.labels = {"CSPH", "RSPH"};
+  compare_runs(o);
+  CHECK(read_png(out).height == 300);
+  CHECK(run_cli({"compare", a.string(), b.string(), "--label", "A", "--label", "B", "--time", "1us", "--field",
+                 "pressure", "--out", out}) == 0);
 }
