@@ -7,19 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "io/files.h"
 #include "physics/contact.h"
 #include "scene/scene.h"
 #include "sim/simulation.h"
 
-namespace {
-long peak_rss_kb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-  return 0;
-}
-}  // namespace
 
 int bench_main(const std::string& scene_path, const std::vector<std::string>& sets, long steps,
                const std::vector<int>& threads) {
@@ -44,7 +36,7 @@ int bench_main(const std::string& scene_path, const std::vector<std::string>& se
                          (tm.continuum - tm0.continuum) + (tm.contact - tm0.contact) + (tm.update - tm0.update);
     const double n = double(sim.particles().size());
     std::printf("%8d %10.0f %8ld %16.4g %10.3f %10.1f %12.1f\n", nt, n, steps, n * steps / w, 1e3 * w / steps,
-                total > 0 ? 100.0 * (tm.contact - tm0.contact) / total : 0.0, peak_rss_kb() / 1024.0);
+                total > 0 ? 100.0 * (tm.contact - tm0.contact) / total : 0.0, csph::peak_memory_kb() / 1024.0);
     std::printf("         phases (s): neighbours %.3f, material %.3f, continuum %.3f, contact %.3f, update %.3f\n",
                 tm.neighbors - tm0.neighbors, tm.material - tm0.material, tm.continuum - tm0.continuum,
                 tm.contact - tm0.contact, tm.update - tm0.update);

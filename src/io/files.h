@@ -15,6 +15,9 @@ class IoError : public std::runtime_error {
 
 void write_file_atomic(const std::string& path, const std::string& content);
 
+// Peak resident memory of this process (VmHWM), kB.
+long peak_memory_kb();
+
 // Number formatting with full double precision (17 significant digits).
 std::string fmt17(double v);
 

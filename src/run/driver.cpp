@@ -38,13 +38,6 @@ void on_signal(int sig) {
   g_signal.store(sig);
 }
 
-long peak_rss_kb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-  return 0;
-}
 
 std::string clock_text(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--";
@@ -343,7 +336,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   s["wall_seconds"] = res.wall_seconds;
   s["particle_steps_per_second"] = double(res.particles) * double(res.steps) / std::max(res.wall_seconds, 1e-12);
   s["threads"] = omp_get_max_threads();
-  s["peak_memory_MB"] = double(peak_rss_kb()) / 1024.0;
+  s["peak_memory_MB"] = double(peak_memory_kb()) / 1024.0;
   s["modules"] = sim.modules();
   s["neighbor_pairs"] = sim.neighbor_pairs();
   s["energy"] = {{"initial_J", e0.total()},      {"final_J", en.total()},
