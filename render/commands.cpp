@@ -186,7 +186,7 @@ void add_plot(CLI::App& app) {
       ->type_name("DIR [DIR…]");
   cmd->add_option("-y,--y", st->options.y,
                   "Column to plot (a field spec with --profile-at); repeat for more (at most two different "
-                  "units; one with --profile-at)")
+                  "units; with --profile-at, fields of one unit)")
       ->required()
       ->allow_extra_args(false)
       ->type_name("COLUMN");

@@ -2,7 +2,8 @@
 # Makes the README's figures in media/ (listed in media/README.md) from two runs of the rod
 # impact at the paper's resolution that it makes itself, with the project's own commands:
 #
-#   runs/rod_csph   configs/rod_impact.json (CSPH contact)           about 4 min on 2 cores
+#   runs/rod_csph   configs/rod_impact.json (CSPH contact); about 4 min on 2 idle cores, 10-20 min
+#                   on a busy machine, RSPH about half that
 #   runs/rod_rsph   configs/rod_impact_rsph.json (conventional SPH), or rod_impact.json with
 #                   --set 'contact.method="rsph"' where that file does not exist
 #
@@ -38,7 +39,7 @@ run() {
     echo "== $dir: reusing the completed run"
     return
   fi
-  echo "== $CSPH run $scene --out $dir $* --overwrite --quiet"
+  echo "== $CSPH run $scene --out $dir${*:+ $*} --overwrite --quiet"
   local t0=$SECONDS
   "$CSPH" run "$scene" --out "$dir" "$@" --overwrite --quiet
   echo "   done in $((SECONDS - t0)) s"
@@ -57,7 +58,7 @@ RSPH_DIR=$RUNS/rod_rsph
 # Paper Fig. 6: axial velocity at the middle of each rod against 1D wave theory.
 "$CSPH" plot "$CSPH_DIR" --y probe.left_mid.vz_mps --y probe.right_mid.vz_mps --theory rod1d \
   --title "Rod impact, CSPH: axial velocity at mid-rod (paper Fig. 6)" \
-  --ylabel "axial velocity v_z at mid-rod [m/s]" --legend bottom-left \
+  --ylabel "axial velocity v_z at mid-rod [m/s]" --legend bottom-left --yrange -20 14 \
   --out "$MEDIA/rod_velocity_mid.png"
 
 # Paper Fig. 7: axial stress at the middle of the left rod against 1D wave theory.
