@@ -25,10 +25,7 @@ struct PairResult {
 
 Contact::Contact(const SceneDesc& scene, const std::vector<BodyModel>& models)
     : geometry_(scene.geometry), h_(scene.h), gauss_cutoff_(scene.kernel_cutoff), opt_(scene.contact) {
-  for (const auto& m : models) {
-    E_.push_back(m.E);
-    G_.push_back(m.G);
-  }
+  for (const auto& m : models) E_.push_back(m.E);
   body_force_z_.assign(models.size(), 0.0);
 }
 

@@ -54,8 +54,6 @@ class Contact {
   double gauss_cutoff_;
   ContactDesc opt_;
   std::vector<double> E_;    // per body: Young's modulus
-  std::vector<double> G_;    // per body
-  std::vector<int> body_material_;
 
   std::vector<unsigned char> boundary_;
   std::vector<double> colour_;

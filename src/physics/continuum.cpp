@@ -143,7 +143,6 @@ void density_loop(const ParticleSet& ps, const NeighborList& nl, const Kernel& k
       const double d2 = (ps.x[i] - ps.x[j]).squaredNorm();
       if (d2 < rc2) s += ps.m[j] * kernel.eval(ps.x[i][0], ps.x[j][0], d2).w;
     }
-    // The spline's self term is not in the list (its gradient vanishes); add its value here.
     out[i] = s;
   }
 }
@@ -168,6 +167,7 @@ void summation_density(const ParticleSet& ps, const NeighborList& nl, const Cont
   } else {
     const CubicSpline2D k{prm.h};
     density_loop(ps, nl, PlaneSpline{k}, kernel_support(prm), rho_out);
+    // The spline's self term is not in the list (its gradient vanishes): add its value.
     for (std::size_t i = 0; i < ps.size(); ++i) rho_out[i] += ps.m[i] * k.value(0.0);
   }
 }

@@ -115,27 +115,6 @@ class History {
   std::ofstream out_;
 };
 
-// Nearest particle to each probe's position (restricted to its body if named): probes are
-// Lagrangian, they follow that particle.
-std::vector<int> locate_probes(const Simulation& sim) {
-  std::vector<int> idx;
-  const auto& ps = sim.particles();
-  for (const auto& p : sim.scene().probes) {
-    int best = -1;
-    double bd = 1e300;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (p.body >= 0 && ps.body[i] != p.body) continue;
-      const double d = (ps.x[i] - p.position).squaredNorm();
-      if (d < bd) {
-        bd = d;
-        best = int(i);
-      }
-    }
-    idx.push_back(best);
-  }
-  return idx;
-}
-
 // DIR/profile_<body>.csv: the body's deformed outline as an upper and a lower surface, z of the
 // highest and lowest particle in each radial bin one spacing wide (r, z in mm) — for a plate,
 // its outer and inner surfaces, ready for `csph compare --profile`.
@@ -210,7 +189,8 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       if (std::find(wanted.begin(), wanted.end(), f) == wanted.end()) wanted.push_back(f);
 
   write_file_atomic((dir / "scene.json").string(), scene.resolved.dump(2) + "\n");
-  const auto probes = locate_probes(sim);
+  std::vector<int> probes;
+  for (const auto& p : scene.probes) probes.push_back(sim.probe_particle(p));
   History history((dir / "history.csv").string(), sim, probes);
 
   const Energies e0 = sim.energies();

@@ -257,6 +257,20 @@ const StepLimit& Simulation::advance() {
   return limit_;
 }
 
+int Simulation::probe_particle(const ProbeDesc& p) const {
+  int best = -1;
+  double bd = 1e300;
+  for (std::size_t i = 0; i < ps_.size(); ++i) {
+    if (p.body >= 0 && ps_.body[i] != p.body) continue;
+    const double d = (ps_.x[i] - p.position).squaredNorm();
+    if (d < bd) {
+      bd = d;
+      best = int(i);
+    }
+  }
+  return best;
+}
+
 std::optional<Instability> Simulation::check() const {
   const int n = int(ps_.size());
   double cmax = 0.0;

@@ -79,6 +79,8 @@ class Simulation {
 
   // Advances one step; returns the step's limit. Never throws on instability: call check().
   const StepLimit& advance();
+  // The particle a probe follows: nearest to its position at t = 0 (within its body, if named).
+  int probe_particle(const ProbeDesc& p) const;
   // First non-finite or runaway particle, if any.
   std::optional<Instability> check() const;
 

@@ -43,15 +43,7 @@ struct Series {
 inline Series run(SceneDesc sc, int every = 5) {
   Simulation sim(sc);
   const auto& ps = sim.particles();
-  int probe = -1;
-  if (!sc.probes.empty()) {
-    double best = 1e300;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (sc.probes[0].body >= 0 && ps.body[i] != sc.probes[0].body) continue;
-      const double d = (ps.x[i] - sc.probes[0].position).squaredNorm();
-      if (d < best) { best = d; probe = int(i); }
-    }
-  }
+  const int probe = sc.probes.empty() ? -1 : sim.probe_particle(sc.probes[0]);
   Series out;
   const double p0 = sim.momentum_z();
   const double e0 = sim.energies().total();

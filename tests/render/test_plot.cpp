@@ -9,11 +9,14 @@
 #include "render/commands.h"
 #include "render/rod_theory.h"
 #include "render/tools.h"
+#include "cli_support.h"
 #include "render_test_support.h"
 
 using namespace csph;
 using namespace csph::render;
 using namespace csph::render::test;
+
+using csph::render::test::run_cli;
 
 namespace {
 
@@ -86,20 +89,6 @@ fs::path make_rod_run(const std::string& tag, const std::string& scene, double o
   return dir;
 }
 
-int run_cli(std::vector<std::string> args) {
-  CLI::App app{"csph"};
-  app.require_subcommand(1);
-  add_commands(app);
-  args.insert(args.begin(), "csph");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  return 0;
-}
 
 std::vector<std::vector<std::string>> read_csv_cells(const fs::path& path) {
   std::ifstream in(path);

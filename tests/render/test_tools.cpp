@@ -9,11 +9,14 @@
 
 #include "render/commands.h"
 #include "render/tools.h"
+#include "cli_support.h"
 #include "render_test_support.h"
 
 using namespace csph;
 using namespace csph::render;
 using namespace csph::render::test;
+
+using csph::render::test::run_cli;
 
 namespace {
 
@@ -30,21 +33,6 @@ fs::path make_run(const std::string& tag, Geometry g, int n = 3, const std::stri
   return dir;
 }
 
-// Runs `csph ARGS…` through CLI11 as main() would; returns the exit status.
-int run_cli(std::vector<std::string> args) {
-  CLI::App app{"csph"};
-  app.require_subcommand(1);
-  add_commands(app);
-  args.insert(args.begin(), "csph");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  return 0;
-}
 
 }  // namespace
 
