@@ -323,6 +323,10 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
                  {"kinetic_J", en.kinetic},      {"internal_J", en.internal},
                  {"contact_stored_J", en.contact}, {"contact_damped_J", en.damped},
                  {"plastic_work_J", en.plastic},
+                 // internal = shear_elastic + plastic work + the rest (volumetric strain energy
+                 // and the heat of shocks and artificial viscosity)
+                 {"internal_shear_elastic_J", en.shear_elastic},
+                 {"internal_volumetric_and_heat_J", en.internal - en.shear_elastic - en.plastic},
                  {"relative_error", e_scale > 0 ? std::abs(en.total() - e0.total()) / e_scale : 0.0},
                  {"max_relative_error", max_energy_err}};
   s["momentum_z_kgmps"] = {{"final", sim.momentum_z()}, {"abs_sum", sim.abs_momentum_z()}};

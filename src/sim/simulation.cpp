@@ -292,14 +292,17 @@ std::optional<Instability> Simulation::check() const {
 Energies Simulation::energies() const {
   Energies en;
   const int n = int(ps_.size());
-  double ke = 0.0, ie = 0.0;
-#pragma omp parallel for reduction(+ : ke, ie) schedule(static)
+  double ke = 0.0, ie = 0.0, se = 0.0;
+#pragma omp parallel for reduction(+ : ke, ie, se) schedule(static)
   for (int i = 0; i < n; ++i) {
     ke += 0.5 * ps_.m[i] * ps_.v[i].squaredNorm();
     ie += ps_.m[i] * ps_.e[i];
+    const double G = models_[ps_.body[i]].G;
+    if (G > 0.0) se += ps_.m[i] / ps_.rho[i] * ps_.S[i].ddot(ps_.S[i]) / (4.0 * G);
   }
   en.kinetic = ke;
   en.internal = ie;
+  en.shear_elastic = se;
   if (contact_) en.contact = contact_->stored_energy();
   en.damped = damped_energy_;
   en.plastic = plastic_work_;

@@ -49,6 +49,7 @@ struct Energies {
   double contact = 0.0;  // stored in the penalty springs
   double damped = 0.0;   // taken by the contact's rate (dashpot) term so far
   double plastic = 0.0;  // plastic work so far (part of `internal`)
+  double shear_elastic = 0.0;  // Σ V S:S/(4G): recoverable deviatoric strain energy (part of `internal`)
   double total() const { return kinetic + internal + contact + damped; }
 };
 
