@@ -1,5 +1,6 @@
 // csph: the command line. Subcommands: run, bench, and (with the renderer) render, compare, plot.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -25,12 +26,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   // --- run ---
-  std::string scene_path, out_dir;
+  std::string scene_path, out_dir, restart_dir;
   std::vector<std::string> sets;
   bool quiet = false, overwrite = false, no_render = false;
   auto* run = app.add_subcommand("run", "Run a scene and write its outputs to --out DIR");
-  run->add_option("scene", scene_path, "Scene file (JSON; keys in docs/scene.md)")->required();
-  run->add_option("--out,-o", out_dir, "Output directory (must be empty unless --overwrite)")->required();
+  run->add_option("scene", scene_path, "Scene file (JSON; keys in docs/scene.md)");
+  run->add_option("--out,-o", out_dir, "Output directory (must be empty unless --overwrite)");
+  run->add_option("--restart", restart_dir,
+                  "Continue the run in DIR from its newest intact checkpoint (output.checkpoint_every_steps),\n"
+                  "appending to its history and frames; --set may change only time.end_s, time.max_steps,\n"
+                  "output.checkpoint_every_steps");
   run->add_option("--set", sets,
                   "Override a scene value: KEY=VALUE, KEY a dotted path (bodies.0.velocity),\n"
                   "VALUE JSON (--set resolution.h=2e-4, --set 'contact.method=\"rsph\"'). Repeatable.");
@@ -55,13 +60,31 @@ int main(int argc, char** argv) {
 #endif
 
   CLI11_PARSE(app, argc, argv);
+  // Past a file-size limit (ulimit -f) writes fail with EFBIG and are reported, not a crash.
+  std::signal(SIGXFSZ, SIG_IGN);
 
   try {
     if (*run) {
-      const csph::SceneDesc scene = csph::load_scene(scene_path, sets);
+      const bool restart = !restart_dir.empty();
+      if (restart == !scene_path.empty() || (!restart && out_dir.empty()) || (restart && !out_dir.empty())) {
+        std::fprintf(stderr, "csph run: give SCENE --out DIR, or --restart DIR\n");
+        return 2;
+      }
+      csph::CheckpointData checkpoint;
+      if (restart) {
+        out_dir = restart_dir;
+        std::string file, log;
+        checkpoint = csph::find_restart_checkpoint(restart_dir, file, log);
+        if (!log.empty()) std::fprintf(stderr, "csph: %s", log.c_str());
+        if (!quiet) std::fprintf(stderr, "csph: restarting from %s\n", file.c_str());
+        scene_path = file;
+      }
+      const csph::SceneDesc scene =
+          restart ? csph::checkpoint_scene(checkpoint, scene_path, sets) : csph::load_scene(scene_path, sets);
       csph::Simulation sim(scene);  // lays out the particles: a refused scene writes nothing
-      csph::prepare_output_dir(out_dir, overwrite);
+      if (!restart) csph::prepare_output_dir(out_dir, overwrite);
       csph::RunOptions opt;
+      if (restart) opt.restart = &checkpoint;
       opt.out_dir = out_dir;
       opt.quiet = quiet;
       opt.overwrite = overwrite;
@@ -69,7 +92,7 @@ int main(int argc, char** argv) {
       std::unique_ptr<csph::render::FrameSink> sink;
       if (scene.output.render.enabled && !no_render) {
         sink = std::make_unique<csph::render::FrameSink>(scene.output.render, out_dir);
-        opt.on_frame = [&sink](const csph::Snapshot& s) { sink->submit(s); };
+        opt.on_frame = [&sink](const csph::Snapshot& s, long index) { sink->submit(s, index); };
         opt.frame_fields = scene.output.render.fields;
       }
 #endif
@@ -88,6 +111,9 @@ int main(int argc, char** argv) {
     if (*bench) return bench_main(bench_scene, bench_sets, bench_steps, bench_threads);
   } catch (const csph::SceneError& e) {
     std::fprintf(stderr, "csph: error: %s\n", e.what());
+    return 2;
+  } catch (const csph::CheckpointError& e) {
+    std::fprintf(stderr, "csph: error: checkpoint %s\n", e.what());
     return 2;
   } catch (const csph::IoError& e) {
     std::fprintf(stderr, "csph: error: %s\n", e.what());

@@ -45,12 +45,25 @@ struct ParticleSet {
 
   std::size_t size() const { return x.size(); }
 
+  // Calls f(name, array) for every array, in a fixed order: the one list of the store's
+  // contents (sizing, checkpoints).
+  template <class F>
+  void for_each_array(F&& f) {
+    f("x", x); f("v", v); f("rho", rho); f("e", e); f("S", S);
+    f("plastic_strain", plastic_strain); f("failed", failed);
+    f("m", m); f("spacing", spacing); f("body", body); f("fixed", fixed);
+    f("p", p); f("cs", cs);
+    f("dv", dv); f("drho", drho); f("de", de); f("D", D); f("spin", spin); f("dS", dS);
+    f("mu_max", mu_max);
+  }
+  template <class F>
+  void for_each_array(F&& f) const {
+    const_cast<ParticleSet*>(this)->for_each_array(
+        [&f](const char* name, const auto& a) { f(name, a); });
+  }
+
   void resize(std::size_t n) {
-    x.resize(n); v.resize(n); rho.resize(n); e.resize(n); S.resize(n);
-    plastic_strain.resize(n); failed.resize(n);
-    m.resize(n); spacing.resize(n); body.resize(n); fixed.resize(n);
-    p.resize(n); cs.resize(n);
-    dv.resize(n); drho.resize(n); de.resize(n); D.resize(n); dS.resize(n); spin.resize(n); mu_max.resize(n);
+    for_each_array([n](const char*, auto& a) { a.resize(n); });
   }
 };
 

@@ -52,14 +52,14 @@ std::string clock_text(double s) {
 
 class History {
  public:
-  History(const std::string& path, const Simulation& sim, const std::vector<int>& probes)
+  // A fresh history, or (resume_step ≥ 0) the one of a restarted run: its rows after that step
+  // and any incomplete last line (a killed run) are cut, and rows are appended after them.
+  History(const std::string& path, const Simulation& sim, const std::vector<int>& probes, long resume_step)
       : sim_(sim), probes_(probes) {
     for (int i : probes) x0_.push_back(sim.particles().x[i]);
     const auto& mods = sim.modules();
     plastic_ = std::find(mods.begin(), mods.end(), "plasticity_von_mises") != mods.end();
     fracture_ = std::find(mods.begin(), mods.end(), "fracture_pmin") != mods.end();
-    out_.open(path, std::ios::out | std::ios::trunc);
-    if (!out_) throw IoError(path + ": cannot write");
     std::ostringstream h;
     h << "time_s,step,dt_s,kinetic_J,internal_J,contact_stored_J,contact_damped_J,total_J,"
          "momentum_z_kgmps,abs_momentum_z_kgmps";
@@ -71,6 +71,14 @@ class History {
     if (sim.contact()) h << ",contact_force_N,contact_pairs";
     if (plastic_) h << ",plastic_J,max_plastic_strain";
     if (fracture_) h << ",failed_count";
+    if (resume_step >= 0) {
+      write_file_atomic(path, rows_up_to(path, h.str(), resume_step));
+      out_.open(path, std::ios::out | std::ios::app);
+      if (!out_) throw IoError(path + ": cannot append");
+      return;
+    }
+    out_.open(path, std::ios::out | std::ios::trunc);
+    if (!out_) throw IoError(path + ": cannot write");
     out_ << h.str() << "\n";
     out_.flush();
   }
@@ -108,6 +116,25 @@ class History {
   }
 
  private:
+  // The header and the complete rows of `path` whose step (second column) is at most `step`.
+  static std::string rows_up_to(const std::string& path, const std::string& header, long step) {
+    std::ifstream in(path);
+    std::string line, out = header + "\n";
+    std::getline(in, line);  // the old header
+    if (line != header) throw IoError(path + ": its columns are not this run's; cannot append to it");
+    std::stringstream rest;
+    rest << in.rdbuf();
+    const std::string text = rest.str();
+    std::size_t pos = 0;
+    for (std::size_t nl; (nl = text.find('\n', pos)) != std::string::npos; pos = nl + 1) {
+      const std::string row = text.substr(pos, nl - pos);
+      const std::size_t c1 = row.find(',');
+      if (c1 == std::string::npos || std::atol(row.c_str() + c1 + 1) > step) break;
+      out += row + "\n";
+    }
+    return out;
+  }
+
   const Simulation& sim_;
   std::vector<int> probes_;
   std::vector<Vec2> x0_;
@@ -148,7 +175,79 @@ void write_profiles(const Simulation& sim, const fs::path& dir) {
   }
 }
 
+constexpr int kCheckpointsKept = 2;
+
+std::vector<fs::path> checkpoint_files(const fs::path& dir) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir / "checkpoint", ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("step_", 0) == 0 && e.path().extension() == ".ckpt") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());  // zero-padded step numbers: oldest first
+  return files;
+}
+
+// DIR/checkpoint/step_NNNNNNNNNN.ckpt, written atomically; the older ones beyond the newest
+// kCheckpointsKept are removed once the new one is in place.
+void write_run_checkpoint(const Simulation& sim, const fs::path& dir, const json& driver_state) {
+  CheckpointData ck;
+  ck.put("scene", sim.scene().resolved.dump());
+  ck.put("driver", driver_state.dump());
+  sim.save_state(ck);
+  std::error_code ec;
+  fs::create_directories(dir / "checkpoint", ec);
+  char name[64];
+  std::snprintf(name, sizeof name, "step_%010ld.ckpt", sim.step());
+  write_checkpoint((dir / "checkpoint" / name).string(), ck);
+  auto files = checkpoint_files(dir);
+  for (int k = 0; k + kCheckpointsKept < int(files.size()); ++k) fs::remove(files[k], ec);
+}
+
+// Temporary files a killed process left behind (write_file_atomic's *.tmp.<pid>).
+void remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (const char* sub : {"", "vtp", "png", "checkpoint"})
+    for (const auto& e : fs::directory_iterator(dir / sub, ec))
+      if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path(), ec);
+}
+
 }  // namespace
+
+CheckpointData find_restart_checkpoint(const std::string& dir, std::string& file, std::string& log) {
+  const auto files = checkpoint_files(dir);
+  if (files.empty())
+    throw IoError(dir + ": no checkpoint to restart from (expected " + dir +
+                  "/checkpoint/step_*.ckpt; set output.checkpoint_every_steps)");
+  for (auto it = files.rbegin(); it != files.rend(); ++it) {
+    try {
+      CheckpointData ck = read_checkpoint(it->string());
+      file = it->string();
+      return ck;
+    } catch (const CheckpointError& e) {
+      log += std::string("checkpoint refused: ") + e.what() + (std::next(it) != files.rend() ? "; trying the one before it\n" : "\n");
+    }
+  }
+  throw IoError(dir + ": no intact checkpoint to restart from");
+}
+
+SceneDesc checkpoint_scene(const CheckpointData& ck, const std::string& file,
+                           const std::vector<std::string>& overrides) {
+  json doc;
+  try {
+    doc = json::parse(ck.get("scene"));
+  } catch (const json::exception& e) {
+    throw CheckpointError(file + ": its scene record is not JSON");
+  }
+  for (const auto& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    if (key != "time.end_s" && key != "time.max_steps" && key != "output.checkpoint_every_steps")
+      throw SceneError(file + ": --set " + key + ": expected time.end_s, time.max_steps or "
+                       "output.checkpoint_every_steps (a restart continues the same physics)");
+    apply_override(doc, o, file);
+  }
+  return parse_scene(doc, file);
+}
 
 void install_interrupt_handlers() {
   std::signal(SIGINT, on_signal);
@@ -162,7 +261,7 @@ void prepare_output_dir(const std::string& dir, bool overwrite) {
     if (!fs::is_empty(dir, ec) && !overwrite)
       throw IoError(dir + ": output directory is not empty; pass --overwrite to replace its run");
     if (overwrite)
-      for (const char* sub : {"vtp", "png"}) fs::remove_all(fs::path(dir) / sub, ec);
+      for (const char* sub : {"vtp", "png", "checkpoint"}) fs::remove_all(fs::path(dir) / sub, ec);
   }
   fs::create_directories(fs::path(dir) / "vtp", ec);
   if (ec) throw IoError(dir + ": cannot create the output directory (" + ec.message() + ")");
@@ -188,13 +287,17 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     for (const auto& f : opt.frame_fields)
       if (std::find(wanted.begin(), wanted.end(), f) == wanted.end()) wanted.push_back(f);
 
-  write_file_atomic((dir / "scene.json").string(), scene.resolved.dump(2) + "\n");
+  if (!opt.restart) write_file_atomic((dir / "scene.json").string(), scene.resolved.dump(2) + "\n");
+  // Probes follow the particle nearest their position at t = 0: located before a restart
+  // replaces the initial state.
   std::vector<int> probes;
   for (const auto& p : scene.probes) probes.push_back(sim.probe_particle(p));
-  History history((dir / "history.csv").string(), sim, probes);
+  const long resume_step = opt.restart ? long(opt.restart->get_value<std::int64_t>("sim.step")) : -1;
+  History history((dir / "history.csv").string(), sim, probes, resume_step);
 
   const Energies e0 = sim.energies();
-  const double e_scale = std::max(std::abs(e0.total()), e0.kinetic);
+  double e0_total = e0.total();
+  double e_scale = std::max(std::abs(e0.total()), e0.kinetic);
   std::vector<std::pair<double, std::string>> frames;
   double next_hist = 0.0, next_frame = 0.0;
   const double t_end = scene.end_s;
@@ -207,6 +310,44 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   std::optional<double> energy_blowup;
   RunResult res;
   res.particles = sim.particles().size();
+  double wall_before = 0.0;  // of the runs this one continues
+
+  // Everything of the driver a restart needs to continue as if never stopped.
+  auto driver_state = [&] {
+    json f = json::array();
+    for (const auto& [t, name] : frames) f.push_back({t, name});
+    return json{{"frames", f},
+                {"next_history_s", next_hist},
+                {"next_frame_s", next_frame},
+                {"first_contact_s", first_contact},
+                {"last_contact_s", last_contact},
+                {"max_energy_error", max_energy_err},
+                {"initial_energy_J", e0_total},
+                {"energy_scale_J", e_scale},
+                {"limited_by", reasons},
+                {"wall_seconds", wall_before + wall()}};
+  };
+  if (opt.restart) {
+    sim.restore_state(*opt.restart);
+    try {
+      const json d = json::parse(opt.restart->get("driver"));
+      for (const auto& f : d.at("frames")) frames.emplace_back(f.at(0).get<double>(), f.at(1).get<std::string>());
+      next_hist = d.at("next_history_s");
+      next_frame = d.at("next_frame_s");
+      first_contact = d.at("first_contact_s");
+      last_contact = d.at("last_contact_s");
+      max_energy_err = d.at("max_energy_error");
+      e0_total = d.at("initial_energy_J");
+      e_scale = d.at("energy_scale_J");
+      reasons = d.at("limited_by").get<std::map<std::string, long>>();
+      wall_before = d.at("wall_seconds");
+    } catch (const json::exception& e) {
+      throw CheckpointError(std::string("its driver record is unreadable: ") + e.what());
+    }
+    remove_stale_temporaries(dir);
+  }
+  const long step0 = sim.step();
+  const double t0 = sim.time();
 
   auto write_frame = [&]() {
     char name[64];
@@ -215,7 +356,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     write_vtp((dir / name).string(), snap);
     frames.emplace_back(sim.time(), name);
     write_pvd((dir / "frames.pvd").string(), frames);
-    if (opt.on_frame) opt.on_frame(snap);
+    if (opt.on_frame) opt.on_frame(snap, long(frames.size()) - 1);
   };
   auto outputs = [&](bool force) {
     const double eps = 1e-9 * (scene.output.history_interval_s);
@@ -223,7 +364,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       const Energies en = sim.energies();
       history.row(en);
       if (e_scale > 0) {
-        const double err = std::abs(en.total() - e0.total()) / e_scale;
+        const double err = std::abs(en.total() - e0_total) / e_scale;
         max_energy_err = std::max(max_energy_err, err);
         if (err > kEnergyBlowUp && !energy_blowup) energy_blowup = err;
       }
@@ -239,7 +380,8 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   const bool tty = !opt.quiet && isatty(STDERR_FILENO);
   double last_print = -1.0;
   g_signal.store(0);
-  outputs(true);
+  if (!opt.restart) outputs(true);  // a restart's step had its outputs before its checkpoint
+  const long ck_every = scene.output.checkpoint_every_steps;
   res.status = "completed";
   std::optional<Instability> bad;
   while (sim.time() < t_end * (1.0 - 1e-12) && (scene.max_steps == 0 || sim.step() < scene.max_steps)) {
@@ -265,6 +407,8 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     }
     const bool last = sim.time() >= t_end * (1.0 - 1e-12);
     outputs(last);
+    if (ck_every > 0 && sim.step() % ck_every == 0 && !energy_blowup)
+      write_run_checkpoint(sim, dir, driver_state());
     if (energy_blowup) {
       res.status = "unstable";
       res.exit_code = 3;
@@ -286,17 +430,18 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       res.status = "interrupted";
       res.exit_code = 128 + g_signal.load();
       if (!last) write_frame();
+      if (ck_every <= 0 || sim.step() % ck_every != 0) write_run_checkpoint(sim, dir, driver_state());
       break;
     }
     if (tty) {
       const double w = wall();
       if (w - last_print > 0.5 || last) {
         last_print = w;
-        const double frac = sim.time() / t_end;
-        const double sps = sim.step() / std::max(w, 1e-9);
+        const double frac = sim.time() / t_end, frac0 = t0 / t_end;
+        const double sps = (sim.step() - step0) / std::max(w, 1e-9);
         std::fprintf(stderr, "\r[csph] %5.1f %%  t = %.4g s  step %ld  dt %.3g s (%s)  %.0f steps/s  ETA %s   ",
                      100.0 * frac, sim.time(), sim.step(), lim.dt, lim.reason.c_str(), sps,
-                     clock_text(frac > 0 ? w * (1.0 - frac) / frac : -1).c_str());
+                     clock_text(frac > frac0 ? w * (1.0 - frac) / (frac - frac0) : -1).c_str());
         std::fflush(stderr);
       }
     }
@@ -304,7 +449,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   if (tty) std::fprintf(stderr, "\n");
 
   res.steps = sim.step();
-  res.wall_seconds = wall();
+  res.wall_seconds = wall_before + wall();
   const Energies en = sim.energies();
   json s;
   s["status"] = res.status;
@@ -319,7 +464,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   s["peak_memory_MB"] = double(peak_memory_kb()) / 1024.0;
   s["modules"] = sim.modules();
   s["neighbor_pairs"] = sim.neighbor_pairs();
-  s["energy"] = {{"initial_J", e0.total()},      {"final_J", en.total()},
+  s["energy"] = {{"initial_J", e0_total},      {"final_J", en.total()},
                  {"kinetic_J", en.kinetic},      {"internal_J", en.internal},
                  {"contact_stored_J", en.contact}, {"contact_damped_J", en.damped},
                  {"plastic_work_J", en.plastic},
@@ -327,7 +472,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
                  // and the heat of shocks and artificial viscosity)
                  {"internal_shear_elastic_J", en.shear_elastic},
                  {"internal_volumetric_and_heat_J", en.internal - en.shear_elastic - en.plastic},
-                 {"relative_error", e_scale > 0 ? std::abs(en.total() - e0.total()) / e_scale : 0.0},
+                 {"relative_error", e_scale > 0 ? std::abs(en.total() - e0_total) / e_scale : 0.0},
                  {"max_relative_error", max_energy_err}};
   s["momentum_z_kgmps"] = {{"final", sim.momentum_z()}, {"abs_sum", sim.abs_momentum_z()}};
   s["time_step"] = {{"last_s", sim.last_limit().dt}, {"limited_by", reasons}};

@@ -1,13 +1,14 @@
 // The run driver: advances a Simulation to the scene's end time and writes its outputs —
 // DIR/scene.json (resolved scene), DIR/vtp/frame_NNNNN.vtp + DIR/frames.pvd, DIR/history.csv,
-// DIR/summary.json — with a progress line on a terminal, instability detection and clean
-// interruption (SIGINT/SIGTERM).
+// DIR/summary.json — with a progress line on a terminal, instability detection, clean
+// interruption (SIGINT/SIGTERM) and checkpoints (DIR/checkpoint/) to restart from.
 #pragma once
 
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "io/checkpoint.h"
 #include "io/snapshot.h"
 #include "scene/scene.h"
 
@@ -17,8 +18,12 @@ struct RunOptions {
   std::string out_dir;
   bool quiet = false;
   bool overwrite = false;
-  // Called with each output frame (e.g. the renderer); may keep the snapshot.
-  std::function<void(const Snapshot&)> on_frame;
+  // Called with each output frame and its index in the series (e.g. the renderer).
+  std::function<void(const Snapshot&, long index)> on_frame;
+  // Continue the run of out_dir from this checkpoint (see find_restart_checkpoint): the
+  // simulation must be built from the checkpoint's scene; history.csv and the frame series are
+  // cut back to the checkpoint's step and appended to.
+  const CheckpointData* restart = nullptr;
   // Fields the frame consumer needs beyond the scene's output.fields.
   std::vector<std::string> frame_fields;
 };
@@ -39,6 +44,15 @@ class Simulation;
 // Runs a constructed simulation (construction validates the particle layout, so do it before
 // creating the output directory: a refused scene writes nothing).
 RunResult run_scene(Simulation& sim, const RunOptions& opt);
+
+// The newest checkpoint in DIR/checkpoint/ that reads back intact. A truncated or corrupted
+// one is reported on `log` (one line each) and the one before it is tried. Throws IoError if
+// none is usable. `file` receives the path of the one returned.
+CheckpointData find_restart_checkpoint(const std::string& dir, std::string& file, std::string& log);
+// The scene stored in a checkpoint (parsed as a scene file would be, `overrides` applied;
+// only time.end_s, time.max_steps and output.checkpoint_every_steps may be changed).
+SceneDesc checkpoint_scene(const CheckpointData& ck, const std::string& file,
+                           const std::vector<std::string>& overrides);
 
 // Installs SIGINT/SIGTERM handlers that ask the running loop to stop after the current step.
 void install_interrupt_handlers();

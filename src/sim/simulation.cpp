@@ -289,6 +289,32 @@ std::optional<Instability> Simulation::check() const {
   return std::nullopt;
 }
 
+void Simulation::save_state(CheckpointData& ck) const {
+  ck.put_value("sim.particles", std::uint64_t(ps_.size()));
+  ck.put_value("sim.step", std::int64_t(step_));
+  ck.put_value("sim.time", t_);
+  ck.put_value("sim.damped_energy", damped_energy_);
+  ck.put_value("sim.plastic_work", plastic_work_);
+  ck.put_array("sim.x_at_build", x_at_build_);
+  ps_.for_each_array([&ck](const char* name, const auto& a) { ck.put_array(std::string("particles.") + name, a); });
+}
+
+void Simulation::restore_state(const CheckpointData& ck) {
+  const auto n = ck.get_value<std::uint64_t>("sim.particles");
+  if (n != ps_.size())
+    throw CheckpointError("holds " + std::to_string(n) + " particles, the scene lays out " +
+                          std::to_string(ps_.size()));
+  ps_.for_each_array([&ck, n](const char* name, auto& a) { ck.get_array(std::string("particles.") + name, a, n); });
+  step_ = long(ck.get_value<std::int64_t>("sim.step"));
+  t_ = ck.get_value<double>("sim.time");
+  damped_energy_ = ck.get_value<double>("sim.damped_energy");
+  plastic_work_ = ck.get_value<double>("sim.plastic_work");
+  ck.get_array("sim.x_at_build", x_at_build_, n);
+  // The list the interrupted run was using, rebuilt from the same positions.
+  cells_.build(x_at_build_, kernel_support(cprm_) + skin_);
+  cells_.neighbors(x_at_build_, ps_.body, filter_, nl_);
+}
+
 Energies Simulation::energies() const {
   Energies en;
   const int n = int(ps_.size());

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/particles.h"
+#include "io/checkpoint.h"
 #include "material/eos_mie_gruneisen.h"
 #include "material/strength.h"
 #include "neighbor/cell_list.h"
@@ -84,6 +85,13 @@ class Simulation {
   int probe_particle(const ProbeDesc& p) const;
   // First non-finite or runaway particle, if any.
   std::optional<Instability> check() const;
+
+  // Checkpoints: the complete state — every particle array, time, step, the integrator's
+  // tallies and the positions the neighbour list was built at (so a restored run rebuilds the
+  // same list and continues bit-identically). restore_state expects a Simulation constructed
+  // from the same scene; it throws CheckpointError when the checkpoint does not fit it.
+  void save_state(CheckpointData& ck) const;
+  void restore_state(const CheckpointData& ck);
 
   Energies energies() const;
   double momentum_z() const;      // Σ m v_z, kg·m/s
