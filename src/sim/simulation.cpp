@@ -169,10 +169,16 @@ void Simulation::apply_walls() {
     for (int i = 0; i < n; ++i) {
       const double dist = (ps_.x[i] - w.point).dot(w.normal);
       const double R = 0.5 * ps_.spacing[i];
-      if (dist >= R) continue;
-      ps_.x[i] += (R - dist) * w.normal;
+      if (dist >= R * (1.0 + 1e-9)) continue;  // not touching (to round-off of the last projection)
+      if (dist < R) ps_.x[i] += (R - dist) * w.normal;
       const double vn = ps_.v[i].dot(w.normal);
       if (vn < 0.0) ps_.v[i] -= vn * w.normal;
+      // While pressed against the wall the wall holds it: drop the acceleration into the wall,
+      // so that the next drift does not move it in. Else every step of contact would move it in
+      // and project it out again, and the projection would take the work done on it (a rod on
+      // an anvil lost 70 % of its energy at dt = 8 ns, tests/cases/wall_test.cpp).
+      const double an = ps_.dv[i].dot(w.normal);
+      if (an < 0.0 && vn <= 0.0) ps_.dv[i] -= an * w.normal;
     }
   }
 }
