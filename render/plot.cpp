@@ -915,4 +915,50 @@ std::string plot_profile(const PlotOptions& o) {
   return out;
 }
 
+void plot_study(const StudyPlot& plot, const std::string& png_path) {
+  check_out_dir(png_path, "study.png");
+  constexpr double kFloor = 1e-5;  // |error| drawn no lower than this (log axis)
+  auto floored = [kFloor](std::vector<double> e) {
+    for (double& x : e) x = std::max(x, kFloor);
+    return e;
+  };
+  const int font = std::max(11, plot.height / 36);
+  ChartWindow cw(plot.width, plot.height);
+  vtkChartXY* chart = cw.chart;
+  Extent ex, ey;
+  std::size_t colour = 0;
+  for (const auto& s : plot.checks) {
+    if (s.wall_s.empty()) continue;
+    vtkPlot* points = add_line(chart, s.name, s.wall_s, floored(s.error), 1.0, 100.0,
+                               kLineColors[colour++ % kLineColors.size()], false, true);
+    if (auto* pp = vtkPlotPoints::SafeDownCast(points)) pp->SetMarkerSize(10.0f);
+    ex.add(s.wall_s, 1.0);
+    ey.add(floored(s.error), 100.0);
+  }
+  if (!plot.front.wall_s.empty()) {
+    std::vector<std::size_t> order(plot.front.wall_s.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return plot.front.wall_s[a] < plot.front.wall_s[b]; });
+    std::vector<double> fx, fy;
+    for (std::size_t i : order) {
+      fx.push_back(plot.front.wall_s[i]);
+      fy.push_back(std::max(plot.front.error[i], kFloor));
+    }
+    add_line(chart, plot.front.name, fx, fy, 1.0, 100.0, kTheoryColor, true);
+    ex.add(fx, 1.0);
+    ey.add(fy, 100.0);
+  }
+  if (!(ex.hi >= ex.lo)) throw std::runtime_error("study plot: no run has a check value to draw");
+  // Log axes over whole decades around the data.
+  for (auto [axis, e] : {std::pair{chart->GetAxis(vtkAxis::BOTTOM), ex}, std::pair{chart->GetAxis(vtkAxis::LEFT), ey}}) {
+    axis->SetLogScale(true);
+    axis->SetBehavior(vtkAxis::FIXED);
+    axis->SetUnscaledRange(std::pow(10.0, std::floor(std::log10(e.lo))), std::pow(10.0, std::ceil(std::log10(e.hi))));
+  }
+  style_axis(chart->GetAxis(vtkAxis::BOTTOM), "wall time [s]", font);
+  style_axis(chart->GetAxis(vtkAxis::LEFT), "|relative error| [%]", font);
+  place_legend(chart, "top-right", font);
+  cw.window.render_to_png(png_path);
+}
+
 }  // namespace csph::render

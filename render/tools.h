@@ -135,6 +135,24 @@ struct ColumnUnit {
 };
 ColumnUnit column_unit(const std::string& column);
 
+// ---- csph study: error against wall time -------------------------------------------------
+
+// Points of one series: a run's wall time (s) and a |relative error|.
+struct StudySeries {
+  std::string name;
+  std::vector<double> wall_s;
+  std::vector<double> error;
+};
+struct StudyPlot {
+  std::vector<StudySeries> checks;  // one series a check, drawn as points
+  StudySeries front;                // the Pareto front, drawn as a line through its points
+  int width = 1280;
+  int height = 720;
+};
+// Draws |relative error| (%) against wall time (s) on log axes to a PNG; errors below 1e-5
+// are drawn at 1e-5 (a log axis has no zero).
+void plot_study(const StudyPlot& plot, const std::string& png_path);
+
 // Parses a time such as "6.1e-6", "6.1us", "6.1 µs", "0.5ms", "2e-6 s" into seconds.
 double parse_time(const std::string& text);
 

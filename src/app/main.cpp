@@ -19,6 +19,9 @@
 int bench_main(const std::string& scene_path, const std::vector<std::string>& sets, long steps,
                const std::vector<int>& threads);
 
+int study_main(const std::string& scene_path, const std::vector<std::string>& varies,
+               const std::vector<std::string>& sets, const std::string& out_dir, int jobs, bool quiet);
+
 int main(int argc, char** argv) {
   CLI::App app{
       "csph — solid-mechanics SPH for impact and penetration between deformable bodies, with the\n"
@@ -54,6 +57,26 @@ int main(int argc, char** argv) {
   bench->add_option("--steps", bench_steps, "Steps to time (after 10 warm-up steps)");
   bench->add_option("--threads", bench_threads, "Thread counts to measure (default 1 2)");
   bench->add_option("--set", bench_sets, "Override a scene value, as for run");
+
+  // --- study ---
+  std::string study_scene, study_out;
+  std::vector<std::string> study_vary, study_sets;
+  int study_jobs = 1;
+  bool study_quiet = false;
+  auto* study = app.add_subcommand(
+      "study", "Run a scene over a grid of values; DIR/study.csv (cost and check errors a run) and DIR/study.png");
+  study->add_option("scene", study_scene, "Scene file; its \"checks\" give the accuracy metrics")->required();
+  study->add_option("--vary", study_vary,
+                    "KEY=V1,V2,…: values of one scene key (JSON, as for --set; commas inside [] or \"\"\n"
+                    "stay in a value). Repeatable: the runs are the product of the lists.")
+      ->required();
+  study->add_option("--out,-o", study_out, "Output directory (new or empty): DIR/run_NNN/, study.csv, study.png")
+      ->required();
+  study->add_option("--set", study_sets, "Override a scene value for every run, as for run");
+  study->add_option("--jobs,-j", study_jobs,
+                    "Runs at once, the cores shared among them (default 1: one run on all threads;\n"
+                    "docs/accuracy.md compares 1 and 2 on 2 cores)");
+  study->add_flag("--quiet,-q", study_quiet, "No progress line or report");
 
 #ifdef CSPH_HAVE_RENDER
   csph::render::add_commands(app);
@@ -108,6 +131,7 @@ int main(int argc, char** argv) {
                      double(r.particles) * double(r.steps) / std::max(r.wall_seconds, 1e-9), out_dir.c_str());
       return r.exit_code;
     }
+    if (*study) return study_main(study_scene, study_vary, study_sets, study_out, study_jobs, study_quiet);
     if (*bench) return bench_main(bench_scene, bench_sets, bench_steps, bench_threads);
   } catch (const csph::SceneError& e) {
     std::fprintf(stderr, "csph: error: %s\n", e.what());

@@ -20,6 +20,7 @@
 #include "io/files.h"
 #include "io/vtp.h"
 #include "physics/contact.h"
+#include "run/checks.h"
 #include "scene/json_reader.h"
 #include "sim/fields.h"
 #include "sim/simulation.h"
@@ -485,6 +486,10 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
                    {"contact", tm.contact},     {"update", tm.update}};
   s["frames"] = frames.size();
   write_profiles(sim, dir);
+  if (!scene.checks.empty()) {  // history.csv is flushed after every row
+    s["checks"] = evaluate_checks(scene, opt.out_dir, {first_contact, last_contact});
+    if (!opt.quiet) std::fputs(check_report(s["checks"]).c_str(), stderr);
+  }
   write_file_atomic((dir / "summary.json").string(), s.dump(2) + "\n");
   return res;
 }

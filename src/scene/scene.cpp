@@ -84,6 +84,56 @@ ShapeDesc parse_shape(const JsonNode& n) {
   return s;
 }
 
+// The history.csv columns a check may name (those the run driver writes, src/run/driver.cpp).
+bool is_history_column(const std::string& c, const SceneDesc& sc) {
+  static const std::vector<std::string> always{
+      "time_s", "step", "dt_s", "kinetic_J", "internal_J", "contact_stored_J", "contact_damped_J", "total_J",
+      "momentum_z_kgmps", "abs_momentum_z_kgmps", "contact_force_N", "contact_pairs", "plastic_J",
+      "max_plastic_strain", "failed_count"};
+  if (std::find(always.begin(), always.end(), c) != always.end()) return true;
+  for (const auto& b : sc.bodies)
+    if (c == b.name + ".mean_vz_mps" || c == b.name + ".momentum_z_kgmps") return true;
+  for (const auto& p : sc.probes)
+    for (const char* q : {"vz_mps", "vr_mps", "stress_zz_Pa", "pressure_Pa", "uz_m"})
+      if (c == "probe." + p.name + "." + q) return true;
+  return false;
+}
+
+CheckDesc parse_check(const JsonNode& n, const SceneDesc& sc) {
+  CheckDesc c;
+  c.name = n.string("name", std::nullopt);
+  const bool taken = std::any_of(sc.checks.begin(), sc.checks.end(), [&](const CheckDesc& o) { return o.name == c.name; });
+  if (c.name.empty() || c.name.find_first_of(" ,\"") != std::string::npos || taken)
+    n.fail("name", "a name no other check has, without spaces, commas or quotes (it names study.csv columns)", nullptr);
+  c.metric = n.string("metric", std::nullopt,
+                      {"contact_duration_s", "mean_contact_force_N", "final_mean_velocity_mps", "history_mean",
+                       "first_crossing_s"});
+  c.reference = n.number("reference", std::nullopt, Bounds::range(-1e300, 1e300));
+  if (c.reference == 0.0) n.fail("reference", "a non-zero reference (errors are relative to it)", nullptr);
+  c.source = n.string("source", std::nullopt);
+  if (c.source.empty()) n.fail("source", "where the reference value comes from (a formula, a table, a paper)", nullptr);
+  if (n.has("tolerance")) c.tolerance = n.number("tolerance", std::nullopt, Bounds::positive(1e3));
+  if (c.metric == "final_mean_velocity_mps") {
+    c.body = n.string("body", std::nullopt);
+    if (std::none_of(sc.bodies.begin(), sc.bodies.end(), [&](const BodyDesc& b) { return b.name == c.body; }))
+      n.fail("body", "the name of a body", nullptr);
+  }
+  if (c.metric == "history_mean" || c.metric == "first_crossing_s") {
+    c.column = n.string("column", std::nullopt);
+    if (!is_history_column(c.column, sc))
+      n.fail("column", "a history.csv column of this scene (e.g. probe.<probe>.stress_zz_Pa, <body>.mean_vz_mps)",
+             nullptr);
+  }
+  if (c.metric == "history_mean") {
+    c.window_s = n.vec2("window_s", std::nullopt, Bounds::range(0.0, 1e3));
+    if (!(c.window_s[1] > c.window_s[0])) n.fail("window_s", "[t0, t1] with t1 > t0", nullptr);
+  }
+  if (c.metric == "first_crossing_s") c.level = n.number("level", std::nullopt, Bounds::range(-1e300, 1e300));
+  if ((c.metric == "contact_duration_s" || c.metric == "mean_contact_force_N") && sc.contact.method != "csph")
+    n.fail("metric", "a metric other than \"" + c.metric + "\" (it needs contact.method \"csph\")", nullptr);
+  return c;
+}
+
 }  // namespace
 
 SceneDesc parse_scene(const json& doc, const std::string& file) {
@@ -227,6 +277,11 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
         w.fail("normal", "an axial normal [0, ±1] in axisymmetric geometry (a wall is a plane z = const)", nullptr);
       sc.walls.push_back(wd);
     }
+  }
+
+  if (auto checks = root.child("checks")) {
+    if (!checks->is_array()) root.fail("checks", "an array", nullptr);
+    for (std::size_t k = 0; k < checks->size(); ++k) sc.checks.push_back(parse_check((*checks)[k], sc));
   }
 
   const JsonNode out = root.at("output");

@@ -95,6 +95,21 @@ struct ContactDesc {
   std::string damping = "paper";    // Eq. 16 rate term: "paper" (signed, total ≥ 0) | "approach_only"
 };
 
+// An accuracy check: a metric of the finished run against a reference value with its source
+// (src/run/checks.h evaluates it into summary.json "checks"; docs/scene.md lists the metrics).
+struct CheckDesc {
+  std::string name;
+  std::string metric;     // contact_duration_s, mean_contact_force_N, final_mean_velocity_mps,
+                          // history_mean, first_crossing_s (src/run/checks.h)
+  double reference = 0.0;
+  std::string source;     // where the reference comes from
+  std::optional<double> tolerance;  // relative; absent: the check reports, never fails
+  std::string body;       // final_mean_velocity_mps
+  std::string column;     // history_mean, first_crossing_s: a history.csv column
+  Vec2 window_s{0.0, 0.0};  // history_mean: [t0, t1], s
+  double level = 0.0;       // first_crossing_s: the value crossed
+};
+
 struct OutputDesc {
   double history_interval_s = 0.0;
   double frame_interval_s = 0.0;
@@ -136,6 +151,7 @@ struct SceneDesc {
   std::vector<BodyDesc> bodies;
   std::vector<ProbeDesc> probes;
   std::vector<WallDesc> walls;
+  std::vector<CheckDesc> checks;
   OutputDesc output;
 
   nlohmann::json resolved;  // the scene as run, every default filled in

@@ -10,6 +10,7 @@ add_executable(csph_render_tests
   test_plot.cpp
   test_rod_theory.cpp
   test_solver_vtp.cpp
+  test_study.cpp
   test_tools.cpp
   test_vtp_reader.cpp)
 # csph_solver: test_solver_vtp.cpp writes with the solver's own .vtp/.pvd writer and runs the

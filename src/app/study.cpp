@@ -1,0 +1,411 @@
+// csph study: runs one scene over the grid of values given with --vary (the product of the
+// lists), each run a child `csph run` process in DIR/run_NNN/ (its normal outputs, no PNG
+// frames, its log in DIR/logs/run_NNN.log), then writes DIR/study.csv (one row a run: the varied
+// values, cost, status and each scene check's value and relative error) and DIR/study.png (the
+// checks' |relative error| against wall time, log axes, the Pareto front marked).
+//
+// Child processes give each run its own peak memory (VmHWM) and let --jobs N run N at once; a
+// run that fails (unstable, crashed, killed) is a row with its status. --jobs N runs N at once
+// with cores/N threads each (docs/accuracy.md, "Speed of a study", compares 1 and 2).
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "io/files.h"
+#include "run/checks.h"
+#include "scene/json_reader.h"
+#include "scene/scene.h"
+
+#ifdef CSPH_HAVE_RENDER
+#include "render/tools.h"
+#endif
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::atomic<int> g_study_signal{0};
+void on_study_signal(int sig) { g_study_signal.store(sig); }
+
+// One --vary option: a key and its values (JSON texts).
+struct Axis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+// Splits "V1,V2,…" at the commas outside brackets and quotes: "[0,10],[0,20]" is two values.
+std::vector<std::string> split_values(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  int depth = 0;
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (quoted) {
+      if (ch == '\\' && i + 1 < text.size()) {
+        cur += ch;
+        cur += text[++i];
+        continue;
+      }
+      if (ch == '"') quoted = false;
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == '[' || ch == '{') {
+      ++depth;
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    } else if (ch == ',' && depth == 0) {
+      out.push_back(cur);
+      cur.clear();
+      continue;
+    }
+    cur += ch;
+  }
+  out.push_back(cur);
+  return out;
+}
+
+Axis parse_vary(const std::string& option, const std::string& scene_path) {
+  const auto eq = option.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == option.size())
+    throw csph::SceneError(scene_path + ": --vary " + option + ": expected KEY=V1,V2,… (values JSON, as for --set)");
+  Axis a{option.substr(0, eq), split_values(option.substr(eq + 1))};
+  for (const auto& v : a.values) {
+    if (!json::accept(v))
+      throw csph::SceneError(scene_path + ": --vary " + a.key + ": expected JSON values (strings in quotes, e.g. " +
+                             a.key + "='\"name\"'), got " + v);
+  }
+  return a;
+}
+
+// A varied value as a CSV cell: strings without their JSON quotes.
+std::string value_text(const std::string& json_text) {
+  const json v = json::parse(json_text);
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+std::string number_cell(const json& v) {
+  if (!v.is_number()) return "";
+  return csph::fmt17(v.get<double>());
+}
+
+struct Run {
+  int index = 0;
+  std::vector<std::string> values;  // one JSON text per axis
+  fs::path dir, log;
+  pid_t pid = -1;
+  std::chrono::steady_clock::time_point started;
+  double wall_s = NAN;  // the child process, start to exit
+  double cpu_s = NAN;   // its user + system CPU time
+  int exit_code = 0;
+  std::string status = "not run";
+  std::string message;
+  json summary;  // the run's summary.json, if it wrote one
+};
+
+std::string last_line_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  return last;
+}
+
+void launch(Run& r, const std::string& exe, const std::string& scene, const std::vector<std::string>& sets,
+            const std::vector<Axis>& axes, int threads) {
+  std::vector<std::string> args{exe, "run", scene, "--out", r.dir.string(), "--quiet", "--no-render"};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  for (std::size_t a = 0; a < axes.size(); ++a) args.insert(args.end(), {"--set", axes[a].key + "=" + r.values[a]});
+  if (threads > 0) args.insert(args.end(), {"--set", "threads=" + std::to_string(threads)});
+  std::vector<char*> argv;
+  for (auto& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, r.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&fa, STDIN_FILENO);
+  r.started = std::chrono::steady_clock::now();
+  const int rc = posix_spawn(&r.pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) {
+    r.pid = -1;
+    r.status = "error";
+    r.message = std::string("cannot start ") + exe + ": " + std::strerror(rc);
+  }
+}
+
+void finish(Run& r, int wait_status, const rusage& usage) {
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
+  r.cpu_s = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) + 1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  r.pid = -1;
+  const fs::path summary = r.dir / "summary.json";
+  std::ifstream in(summary);
+  if (in) {
+    try {
+      r.summary = json::parse(in);
+    } catch (const json::exception&) {
+      r.summary = json();
+    }
+  }
+  if (WIFSIGNALED(wait_status)) {
+    r.exit_code = 128 + WTERMSIG(wait_status);
+    r.status = "killed";
+    r.message = std::string("killed by signal ") + strsignal(WTERMSIG(wait_status));
+    return;
+  }
+  r.exit_code = WEXITSTATUS(wait_status);
+  if (r.summary.is_object()) {
+    r.status = r.summary.value("status", std::string("error"));
+    r.message = r.summary.value("message", std::string());
+  } else {
+    r.status = r.exit_code == 2 ? "refused" : "error";
+  }
+  if (r.exit_code != 0 && r.message.empty()) r.message = last_line_of(r.log);
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  if (!std::isfinite(s)) return "?";
+  if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else std::snprintf(buf, sizeof buf, "%.1f min", s / 60.0);
+  return buf;
+}
+
+// The checks' names over all runs, in the order the runs report them.
+std::vector<std::string> check_names(const std::vector<Run>& runs) {
+  std::vector<std::string> names;
+  for (const auto& r : runs)
+    if (r.summary.is_object() && r.summary.contains("checks"))
+      for (const auto& c : r.summary["checks"]) {
+        const std::string n = c.value("name", std::string());
+        if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+      }
+  return names;
+}
+
+const json* check_row(const Run& r, const std::string& name) {
+  if (!r.summary.is_object() || !r.summary.contains("checks")) return nullptr;
+  for (const auto& c : r.summary["checks"])
+    if (c.value("name", std::string()) == name) return &c;
+  return nullptr;
+}
+
+// max |relative error| over the checks of a completed run; NaN without any.
+double max_abs_error(const Run& r, const std::vector<std::string>& names) {
+  if (r.status != "completed") return NAN;
+  double worst = NAN;
+  for (const auto& n : names)
+    if (const json* c = check_row(r, n); c && (*c)["relative_error"].is_number()) {
+      const double e = std::abs((*c)["relative_error"].get<double>());
+      worst = std::isnan(worst) ? e : std::max(worst, e);
+    }
+  return worst;
+}
+
+void write_study_csv(const fs::path& path, const std::vector<Axis>& axes, const std::vector<Run>& runs,
+                     const std::vector<std::string>& names, const std::vector<double>& worst,
+                     const std::vector<bool>& front) {
+  std::ostringstream o;
+  o << "run";
+  for (const auto& a : axes) o << "," << csv_cell(a.key);
+  o << ",status,exit_code,particles,steps,wall_s,cpu_s,particle_steps_per_s,peak_memory_MB,threads";
+  for (const auto& n : names) o << "," << n << ".value," << n << ".relative_error";
+  o << ",max_abs_relative_error,pareto,message\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const Run& r = runs[k];
+    const json& s = r.summary.is_object() ? r.summary : json::object();
+    o << r.dir.filename().string();
+    for (const auto& v : r.values) o << "," << csv_cell(value_text(v));
+    o << "," << r.status << "," << r.exit_code << "," << number_cell(s.value("particles", json())) << ","
+      << number_cell(s.value("steps", json())) << "," << (std::isfinite(r.wall_s) ? csph::fmt17(r.wall_s) : "") << ","
+      << (std::isfinite(r.cpu_s) ? csph::fmt17(r.cpu_s) : "") << ","
+      << number_cell(s.value("particle_steps_per_second", json())) << ","
+      << number_cell(s.value("peak_memory_MB", json())) << "," << number_cell(s.value("threads", json()));
+    for (const auto& n : names) {
+      const json* c = check_row(r, n);
+      o << "," << (c ? number_cell((*c)["value"]) : "") << "," << (c ? number_cell((*c)["relative_error"]) : "");
+    }
+    o << "," << (std::isfinite(worst[k]) ? csph::fmt17(worst[k]) : "") << "," << (front[k] ? 1 : 0) << ","
+      << csv_cell(r.message) << "\n";
+  }
+  csph::write_file_atomic(path.string(), o.str());
+}
+
+#ifdef CSPH_HAVE_RENDER
+void draw_study(const fs::path& png, const std::vector<Run>& runs, const std::vector<std::string>& names,
+                const std::vector<double>& worst, const std::vector<bool>& front) {
+  csph::render::StudyPlot plot;
+  for (const auto& n : names) {
+    csph::render::StudySeries s{n, {}, {}};
+    for (const auto& r : runs)
+      if (const json* c = check_row(r, n); c && r.status == "completed" && (*c)["relative_error"].is_number()) {
+        s.wall_s.push_back(r.wall_s);
+        s.error.push_back(std::abs((*c)["relative_error"].get<double>()));
+      }
+    plot.checks.push_back(std::move(s));
+  }
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (front[k]) {
+      plot.front.wall_s.push_back(runs[k].wall_s);
+      plot.front.error.push_back(worst[k]);
+    }
+  plot.front.name = "Pareto front (max |error| of the checks)";
+  csph::render::plot_study(plot, png.string());
+}
+#endif
+
+}  // namespace
+
+int study_main(const std::string& scene_path, const std::vector<std::string>& varies,
+               const std::vector<std::string>& sets, const std::string& out_dir, int jobs, bool quiet) {
+  std::vector<Axis> axes;
+  for (const auto& v : varies) axes.push_back(parse_vary(v, scene_path));
+  if (axes.empty()) throw csph::SceneError(scene_path + ": --vary: expected at least one KEY=V1,V2,…");
+  if (jobs < 1) throw csph::SceneError(scene_path + ": --jobs: expected a positive number of runs at once");
+
+  // The grid, first axis slowest; every point's scene checked before anything runs.
+  std::vector<Run> runs;
+  std::vector<std::size_t> idx(axes.size(), 0);
+  const fs::path dir(out_dir);
+  while (true) {
+    Run r;
+    r.index = int(runs.size());
+    for (std::size_t a = 0; a < axes.size(); ++a) r.values.push_back(axes[a].values[idx[a]]);
+    char name[32];
+    std::snprintf(name, sizeof name, "run_%03d", r.index);
+    r.dir = dir / name;
+    r.log = dir / "logs" / (std::string(name) + ".log");
+    std::vector<std::string> overrides = sets;
+    for (std::size_t a = 0; a < axes.size(); ++a) overrides.push_back(axes[a].key + "=" + r.values[a]);
+    try {
+      (void)csph::load_scene(scene_path, overrides);
+    } catch (const csph::SceneError& e) {
+      std::string point;
+      for (std::size_t a = 0; a < axes.size(); ++a) point += (a ? ", " : "") + axes[a].key + "=" + r.values[a];
+      throw csph::SceneError(std::string(e.what()) + " (study grid point " + point + ")");
+    }
+    runs.push_back(std::move(r));
+    std::size_t a = axes.size();
+    while (a > 0 && ++idx[a - 1] == axes[a - 1].values.size()) idx[--a] = 0;
+    if (a == 0) break;
+  }
+
+  std::error_code ec;
+  if (fs::exists(dir, ec) && (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec)))
+    throw csph::IoError(out_dir + ": output directory exists and is not empty; a study needs a new or empty one");
+  fs::create_directories(dir / "logs", ec);
+  if (ec) throw csph::IoError(out_dir + ": cannot create the output directory (" + ec.message() + ")");
+
+  const std::string exe = fs::read_symlink("/proc/self/exe", ec).string();
+  if (ec) throw csph::IoError("cannot find the csph executable (/proc/self/exe): " + ec.message());
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  bool threads_given = false;
+  for (const auto& s : sets) threads_given |= s.rfind("threads=", 0) == 0;
+  for (const auto& a : axes) threads_given |= a.key == "threads";
+  const int threads = threads_given ? 0 : int(std::max(1u, cores / unsigned(jobs)));
+
+  std::signal(SIGINT, on_study_signal);
+  std::signal(SIGTERM, on_study_signal);
+  const bool tty = !quiet && isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t next = 0, done = 0, failed = 0;
+  std::vector<std::size_t> running;
+  double last_print = -1.0;
+  bool forwarded = false;
+  while (next < runs.size() || !running.empty()) {
+    const bool stopping = g_study_signal.load() != 0;
+    while (!stopping && next < runs.size() && int(running.size()) < jobs) {
+      Run& r = runs[next++];
+      launch(r, exe, scene_path, sets, axes, threads);
+      if (r.pid > 0) running.push_back(std::size_t(r.index));
+      else { ++done; ++failed; }
+    }
+    if (stopping && !forwarded) {  // the runs not started stay "not run"; the running ones stop cleanly
+      forwarded = true;
+      next = runs.size();
+      for (std::size_t k : running) kill(runs[k].pid, SIGTERM);  // (a terminal's Ctrl-C reached them already)
+    }
+    int st = 0;
+    rusage usage{};
+    const pid_t pid = wait4(-1, &st, WNOHANG, &usage);
+    if (pid > 0) {
+      for (auto it = running.begin(); it != running.end(); ++it)
+        if (runs[*it].pid == pid) {
+          finish(runs[*it], st, usage);
+          if (runs[*it].status != "completed") ++failed;
+          ++done;
+          running.erase(it);
+          break;
+        }
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (tty && (w - last_print > 1.0 || pid > 0)) {
+      last_print = w;
+      const double eta = done > 0 ? w / double(done) * double(runs.size() - done) : NAN;
+      std::fprintf(stderr, "\r[csph study] %zu/%zu runs done%s, %zu running, %s elapsed, ETA %s      ", done,
+                   runs.size(), failed ? (" (" + std::to_string(failed) + " not completed)").c_str() : "",
+                   running.size(), seconds_text(w).c_str(), seconds_text(eta).c_str());
+      std::fflush(stderr);
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+
+  const std::vector<std::string> names = check_names(runs);
+  std::vector<double> worst, wall;
+  for (const auto& r : runs) {
+    worst.push_back(max_abs_error(r, names));
+    wall.push_back(r.wall_s);
+  }
+  const std::vector<bool> front = csph::pareto_front(wall, worst);
+  write_study_csv(dir / "study.csv", axes, runs, names, worst, front);
+#ifdef CSPH_HAVE_RENDER
+  if (std::any_of(worst.begin(), worst.end(), [](double e) { return std::isfinite(e); }))
+    draw_study(dir / "study.png", runs, names, worst, front);
+  else if (!quiet)
+    std::fprintf(stderr, "csph study: no completed run has a check value; study.png not drawn\n");
+#else
+  if (!quiet) std::fprintf(stderr, "csph study: built without the renderer; study.png not drawn\n");
+#endif
+  if (!quiet) {
+    std::fprintf(stderr, "csph study: %zu runs, %zu completed; %s/study.csv\n", runs.size(), runs.size() - failed,
+                 out_dir.c_str());
+    for (const auto& r : runs)
+      if (r.status != "completed")
+        std::fprintf(stderr, "  %s: %s %s\n", r.dir.filename().c_str(), r.status.c_str(), r.message.c_str());
+  }
+  if (g_study_signal.load() != 0) return 128 + g_study_signal.load();
+  return 0;
+}

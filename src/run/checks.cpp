@@ -1,0 +1,196 @@
+// Accuracy checks of a finished run (see checks.h).
+#include "run/checks.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "io/files.h"
+
+namespace csph {
+
+using nlohmann::json;
+
+namespace {
+
+// history.csv as columns of numbers, by name.
+struct HistoryTable {
+  std::map<std::string, std::vector<double>> columns;
+  std::string names;  // comma-separated, for messages
+  const std::vector<double>* column(const std::string& name) const {
+    const auto it = columns.find(name);
+    return it == columns.end() ? nullptr : &it->second;
+  }
+};
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  return cells;
+}
+
+HistoryTable read_history(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError(path + ": cannot read the run's history");
+  HistoryTable t;
+  std::string line;
+  if (!std::getline(in, line)) throw IoError(path + ": empty history");
+  const std::vector<std::string> header = split_csv_line(line);
+  t.names = line;
+  std::vector<std::vector<double>*> order;
+  for (const auto& h : header) order.push_back(&t.columns[h]);
+  long line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split_csv_line(line);
+    if (cells.size() != header.size())
+      throw IoError(path + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) + " values for " +
+                    std::to_string(header.size()) + " columns");
+    for (std::size_t c = 0; c < cells.size(); ++c) order[c]->push_back(std::strtod(cells[c].c_str(), nullptr));
+  }
+  return t;
+}
+
+// The value of one check, or the reason there is none.
+struct Measured {
+  std::optional<double> value;
+  std::string message;
+};
+
+Measured missing(const std::string& why) { return {std::nullopt, why}; }
+
+// First and last contact time: the driver's (step resolution), else the history rows with pairs.
+std::optional<ContactTimes> contact_span(const HistoryTable& h, const ContactTimes& driver) {
+  if (driver.first_s >= 0 && driver.last_s >= driver.first_s) return driver;
+  const auto* t = h.column("time_s");
+  const auto* pairs = h.column("contact_pairs");
+  if (!t || !pairs) return std::nullopt;
+  ContactTimes c;
+  for (std::size_t i = 0; i < t->size(); ++i)
+    if ((*pairs)[i] > 0) {
+      if (c.first_s < 0) c.first_s = (*t)[i];
+      c.last_s = (*t)[i];
+    }
+  if (c.first_s < 0) return std::nullopt;
+  return c;
+}
+
+// Mean of `column` over the rows with t0 ≤ time ≤ t1.
+Measured window_mean(const HistoryTable& h, const std::string& column, double t0, double t1) {
+  const auto* t = h.column("time_s");
+  const auto* v = h.column(column);
+  if (!t || !v) return missing("no column " + column + " in history.csv (columns: " + h.names + ")");
+  if (t->empty() || t->back() < t1 * (1.0 - 1e-9))
+    return missing("the run ended before the window's end (" + std::to_string(t1) + " s)");
+  double sum = 0.0;
+  long n = 0;
+  for (std::size_t i = 0; i < t->size(); ++i)
+    if ((*t)[i] >= t0 * (1.0 - 1e-12) && (*t)[i] <= t1 * (1.0 + 1e-12)) {
+      sum += (*v)[i];
+      ++n;
+    }
+  if (n == 0) return missing("no history row in the window; lower output.history_interval_s");
+  return {sum / double(n), ""};
+}
+
+Measured measure(const CheckDesc& c, const HistoryTable& h, const ContactTimes& driver) {
+  if (c.metric == "contact_duration_s" || c.metric == "mean_contact_force_N") {
+    const auto span = contact_span(h, driver);
+    if (!span) return missing("the bodies never came into contact");
+    const auto* t = h.column("time_s");
+    if (t && !t->empty() && span->last_s >= t->back() * (1.0 - 1e-12))
+      return missing("the contact lasted to the end of the run (raise time.end_s)");
+    if (c.metric == "contact_duration_s") return {span->last_s - span->first_s, ""};
+    return window_mean(h, "contact_force_N", span->first_s, span->last_s);
+  }
+  if (c.metric == "final_mean_velocity_mps") {
+    const auto* v = h.column(c.body + ".mean_vz_mps");
+    if (!v || v->empty()) return missing("no column " + c.body + ".mean_vz_mps in history.csv");
+    return {v->back(), ""};
+  }
+  if (c.metric == "history_mean") return window_mean(h, c.column, c.window_s[0], c.window_s[1]);
+  if (c.metric == "first_crossing_s") {
+    const auto* t = h.column("time_s");
+    const auto* v = h.column(c.column);
+    if (!t || !v) return missing("no column " + c.column + " in history.csv (columns: " + h.names + ")");
+    if (v->empty()) return missing("history.csv has no rows");
+    const double side = (*v)[0] - c.level;
+    for (std::size_t i = 1; i < v->size(); ++i) {
+      const double d = (*v)[i] - c.level;
+      if (d == 0.0 || (d > 0) != (side > 0)) {
+        const double dv = (*v)[i] - (*v)[i - 1];
+        const double f = dv != 0.0 ? (c.level - (*v)[i - 1]) / dv : 1.0;
+        return {(*t)[i - 1] + f * ((*t)[i] - (*t)[i - 1]), ""};
+      }
+    }
+    return missing(c.column + " never crossed " + std::to_string(c.level));
+  }
+  return missing("unknown metric " + c.metric);
+}
+
+}  // namespace
+
+json evaluate_checks(const SceneDesc& scene, const std::string& run_dir, const ContactTimes& contact) {
+  const HistoryTable h = read_history((std::filesystem::path(run_dir) / "history.csv").string());
+  json rows = json::array();
+  for (const auto& c : scene.checks) {
+    const Measured m = measure(c, h, contact);
+    json row;
+    row["name"] = c.name;
+    row["metric"] = c.metric;
+    row["value"] = m.value ? json(*m.value) : json(nullptr);
+    row["reference"] = c.reference;
+    row["source"] = c.source;
+    const std::optional<double> err =
+        m.value ? std::optional<double>((*m.value - c.reference) / std::abs(c.reference)) : std::nullopt;
+    row["relative_error"] = err ? json(*err) : json(nullptr);
+    row["tolerance"] = c.tolerance ? json(*c.tolerance) : json(nullptr);
+    row["pass"] = err && c.tolerance ? json(std::abs(*err) <= *c.tolerance) : json(nullptr);
+    if (!m.message.empty()) row["message"] = m.message;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string check_report(const json& rows) {
+  std::string out;
+  for (const auto& r : rows) {
+    char line[512];
+    if (r["value"].is_null()) {
+      std::snprintf(line, sizeof line, "check %s: no value (%s)\n", r["name"].get<std::string>().c_str(),
+                    r.value("message", std::string()).c_str());
+    } else {
+      const char* verdict = r["pass"].is_null() ? "" : (r["pass"].get<bool>() ? "  pass" : "  FAIL");
+      std::snprintf(line, sizeof line, "check %s: %.4g vs %.4g (%+.1f %%)%s\n", r["name"].get<std::string>().c_str(),
+                    r["value"].get<double>(), r["reference"].get<double>(),
+                    100.0 * r["relative_error"].get<double>(), verdict);
+    }
+    out += line;
+  }
+  return out;
+}
+
+std::vector<bool> pareto_front(const std::vector<double>& cost, const std::vector<double>& error) {
+  const std::size_t n = cost.size();
+  std::vector<bool> front(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(cost[i]) || !std::isfinite(error[i])) continue;
+    bool dominated = false;
+    for (std::size_t j = 0; j < n && !dominated; ++j) {
+      if (j == i || !std::isfinite(cost[j]) || !std::isfinite(error[j])) continue;
+      dominated = cost[j] <= cost[i] && error[j] <= error[i] && (cost[j] < cost[i] || error[j] < error[i]);
+    }
+    front[i] = !dominated;
+  }
+  return front;
+}
+
+}  // namespace csph
