@@ -1,8 +1,12 @@
-// csph bench: particle-steps per second and peak memory of a scene, per thread count.
+// csph bench: particle-steps per second and peak memory of a scene, per thread count; with
+// --modules, the per-step cost of each optional module (plasticity, fracture, contact,
+// artificial viscosity): the scene as given against the scene with that module switched off.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -41,5 +45,103 @@ int bench_main(const std::string& scene_path, const std::vector<std::string>& se
                 tm.neighbors - tm0.neighbors, tm.material - tm0.material, tm.continuum - tm0.continuum,
                 tm.contact - tm0.contact, tm.update - tm0.update);
   }
+  return 0;
+}
+
+namespace {
+
+// One optional module: its name in the summary's module list and the scene overrides that
+// switch it off (empty if the scene does not use it).
+struct OptionalModule {
+  std::string label, module;
+  std::vector<std::string> off;
+};
+
+std::vector<OptionalModule> optional_modules(const csph::SceneDesc& sc) {
+  std::vector<OptionalModule> mods{{"plasticity", "plasticity_von_mises", {}},
+                                   {"fracture", "fracture_pmin", {}},
+                                   {"contact", "contact_csph", {}},
+                                   {"artificial viscosity", "artificial_viscosity", {}}};
+  for (const auto& m : sc.materials) {
+    if (m.strength.type == "von_mises_power_law")
+      mods[0].off.push_back("materials." + m.name + ".strength={\"type\": \"elastic\"}");
+    if (m.fracture.type != "none") mods[1].off.push_back("materials." + m.name + ".fracture={\"type\": \"none\"}");
+  }
+  if (sc.bodies.size() > 1 && sc.contact.method == "csph") mods[2].off.push_back("contact.method=\"none\"");
+  if (sc.visc_alpha > 0.0 || sc.visc_beta > 0.0) mods[3].off = {"viscosity.alpha=0", "viscosity.beta=0"};
+  return mods;
+}
+
+double cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// CPU seconds (all threads) per step of `steps` steps after 10 warm-up steps, and the module
+// list. CPU time rather than wall time: on a shared machine it is what the step costs.
+double seconds_per_step(const csph::SceneDesc& sc, long steps, std::vector<std::string>& modules) {
+  csph::Simulation sim(sc);
+  modules = sim.modules();
+  for (int s = 0; s < 10; ++s) sim.advance();
+  const double t0 = cpu_seconds();
+  for (long s = 0; s < steps; ++s) sim.advance();
+  return (cpu_seconds() - t0) / steps;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+}  // namespace
+
+int bench_modules_main(const std::string& scene_path, const std::vector<std::string>& sets, long steps,
+                       int threads, int repeats) {
+  omp_set_num_threads(threads);
+  const csph::SceneDesc scene = csph::load_scene(scene_path, sets);
+  // Variants: the scene as given, each optional module off, all of them off.
+  struct Variant {
+    std::string label, module;
+    csph::SceneDesc scene;
+    double best = 1e300;
+    std::vector<std::string> modules;
+  };
+  std::vector<Variant> variants{{"as given", "", scene, 1e300, {}}};
+  std::vector<std::string> skipped, all_off = sets;
+  for (const OptionalModule& m : optional_modules(scene)) {
+    if (m.off.empty()) {
+      skipped.push_back(m.label);
+      continue;
+    }
+    std::vector<std::string> s = sets;
+    s.insert(s.end(), m.off.begin(), m.off.end());
+    all_off.insert(all_off.end(), m.off.begin(), m.off.end());
+    variants.push_back({m.label, m.module, csph::load_scene(scene_path, s), 1e300, {}});
+  }
+  variants.push_back({"all of them", "", csph::load_scene(scene_path, all_off), 1e300, {}});
+  // Rounds over all variants, keeping each one's fastest: the machine may be shared, and a
+  // disturbance then spreads over the variants instead of falling on one.
+  for (int k = 0; k < repeats; ++k)
+    for (Variant& v : variants) {
+      v.scene.threads = threads;
+      v.best = std::min(v.best, seconds_per_step(v.scene, steps, v.modules));
+    }
+  const double base = variants.front().best;
+  std::printf("scene %s: %d thread(s), %ld steps a run, fastest of %d rounds\nmodules: %s\n", scene.file.c_str(),
+              threads, steps, repeats, join(variants.front().modules).c_str());
+  std::printf("CPU milliseconds per step (all threads):\n");
+  std::printf("%-22s %12s %12s %12s %8s  %s\n", "module off", "on ms/step", "off ms/step", "cost ms/step", "cost %",
+              "left out of the module list");
+  for (std::size_t k = 1; k < variants.size(); ++k) {
+    const Variant& v = variants[k];
+    const bool last = k + 1 == variants.size();
+    const bool gone = last || std::find(v.modules.begin(), v.modules.end(), v.module) == v.modules.end();
+    std::printf("%-22s %12.3f %12.3f %12.3f %8.1f  %s\n", v.label.c_str(), 1e3 * base, 1e3 * v.best,
+                1e3 * (base - v.best), 100.0 * (base - v.best) / base,
+                last ? ("remaining: " + join(v.modules)).c_str() : gone ? "yes" : "NO");
+  }
+  for (const auto& s : skipped) std::printf("%-22s (not in this scene)\n", s.c_str());
   return 0;
 }

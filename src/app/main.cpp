@@ -16,6 +16,8 @@
 #include "render/frame_sink.h"
 #endif
 
+int bench_modules_main(const std::string& scene_path, const std::vector<std::string>& sets, long steps,
+                       int threads, int repeats);
 int bench_main(const std::string& scene_path, const std::vector<std::string>& sets, long steps,
                const std::vector<int>& threads);
 
@@ -57,6 +59,12 @@ int main(int argc, char** argv) {
   bench->add_option("--steps", bench_steps, "Steps to time (after 10 warm-up steps)");
   bench->add_option("--threads", bench_threads, "Thread counts to measure (default 1 2)");
   bench->add_option("--set", bench_sets, "Override a scene value, as for run");
+  bool bench_modules = false;
+  int bench_repeats = 2;
+  bench->add_flag("--modules", bench_modules,
+                  "Per-step cost of each optional module (plasticity, fracture, contact, artificial viscosity):\n"
+                  "the scene as given against the scene with that module off (first --threads value)");
+  bench->add_option("--repeats", bench_repeats, "With --modules: runs of each variant, the fastest is kept (default 2)");
 
   // --- study ---
   std::string study_scene, study_out;
@@ -132,6 +140,8 @@ int main(int argc, char** argv) {
       return r.exit_code;
     }
     if (*study) return study_main(study_scene, study_vary, study_sets, study_out, study_jobs, study_quiet);
+    if (*bench && bench_modules)
+      return bench_modules_main(bench_scene, bench_sets, bench_steps, bench_threads.front(), std::max(1, bench_repeats));
     if (*bench) return bench_main(bench_scene, bench_sets, bench_steps, bench_threads);
   } catch (const csph::SceneError& e) {
     std::fprintf(stderr, "csph: error: %s\n", e.what());

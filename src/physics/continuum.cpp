@@ -2,17 +2,20 @@
 #include "physics/continuum.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "kernel/cubic_spline.h"
 #include "kernel/gaussian_ring.h"
+#include "kernel/wendland_c2.h"
 
 namespace csph {
 
 namespace {
 
 // Plane strain seen through the ring-kernel interface: hoop averages are 1.
-struct PlaneSpline {
-  CubicSpline2D k;
+template <class Kernel2D>
+struct PlaneKernel {
+  Kernel2D k;
   PairKernel eval(double, double, double dist2) const {
     const double d = std::sqrt(dist2);
     return {k.value(d), k.grad_factor(d), 1.0, 1.0};
@@ -26,6 +29,7 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
   const double h = prm.h, alpha = prm.alpha, beta = prm.beta;
   const double eps_h2 = 0.01 * h * h;
   const bool correct = prm.correct_gradient;
+  const bool viscous = alpha > 0.0 || beta > 0.0;  // off: the viscosity is not evaluated at all
   const double rc2 = kernel_support(prm) * kernel_support(prm);
 
   // σ/ρ² per particle (compression-positive), computed once.
@@ -73,7 +77,7 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
       // Monaghan–Gingold viscosity on the (r, z)-plane relative motion.
       double pi_ij = 0.0;
       const double vd = (uri - urj) * dr + uzij * dz;
-      if (vd < 0.0) {
+      if (viscous && vd < 0.0) {
         const double mu = h * vd / (d2 + eps_h2);
         const double cbar = 0.5 * (ci + ps.cs[j]);
         const double rhobar = 0.5 * (rhoi + ps.rho[j]);
@@ -149,28 +153,70 @@ void density_loop(const ParticleSet& ps, const NeighborList& nl, const Kernel& k
 
 }  // namespace
 
-double kernel_support(const ContinuumParams& prm) {
-  return prm.geometry == Geometry::axisymmetric ? prm.cutoff * prm.h : 2.0 * prm.h;
+KernelType kernel_type_from_name(const std::string& name) {
+  if (name == "gaussian_ring") return KernelType::gaussian_ring;
+  if (name == "cubic_spline") return KernelType::cubic_spline;
+  if (name == "wendland_c2") return KernelType::wendland_c2;
+  throw std::invalid_argument("unknown kernel type \"" + name + "\"");
 }
 
+const char* to_string(KernelType k) {
+  switch (k) {
+    case KernelType::gaussian_ring: return "gaussian_ring";
+    case KernelType::cubic_spline: return "cubic_spline";
+    case KernelType::wendland_c2: return "wendland_c2";
+  }
+  return "?";
+}
+
+bool area_weighted(const ContinuumParams& prm) {
+  return prm.geometry == Geometry::axisymmetric && prm.kernel != KernelType::gaussian_ring;
+}
+
+double kernel_support(const ContinuumParams& prm) {
+  const bool ring = prm.geometry == Geometry::axisymmetric && prm.kernel == KernelType::gaussian_ring;
+  return ring ? prm.cutoff * prm.h : 2.0 * prm.h;
+}
+
+namespace {
+
+// Plane strain: the loops with the scene's compact kernel. The self term is not in the list
+// (its gradient vanishes), so the summation density adds its value.
+template <class Kernel2D>
+void plane_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
+  rates_loop(ps, nl, prm, PlaneKernel<Kernel2D>{Kernel2D{prm.h}});
+}
+template <class Kernel2D>
+void plane_density(const ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm,
+                   std::vector<double>& rho_out) {
+  const Kernel2D k{prm.h};
+  density_loop(ps, nl, PlaneKernel<Kernel2D>{k}, kernel_support(prm), rho_out);
+  for (std::size_t i = 0; i < ps.size(); ++i) rho_out[i] += ps.m[i] * k.value(0.0);
+}
+
+}  // namespace
+
 void continuum_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
-  if (prm.geometry == Geometry::axisymmetric)
+  if (area_weighted(prm))
+    area_weighted_rates(ps, nl, prm);
+  else if (prm.geometry == Geometry::axisymmetric)
     rates_loop(ps, nl, prm, GaussianRing{prm.h, prm.cutoff});
+  else if (prm.kernel == KernelType::wendland_c2)
+    plane_rates<WendlandC2_2D>(ps, nl, prm);
   else
-    rates_loop(ps, nl, prm, PlaneSpline{CubicSpline2D{prm.h}});
+    plane_rates<CubicSpline2D>(ps, nl, prm);
 }
 
 void summation_density(const ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm,
                        std::vector<double>& rho_out) {
-  if (prm.geometry == Geometry::axisymmetric) {
+  if (area_weighted(prm))
+    area_weighted_density(ps, nl, prm, rho_out);
+  else if (prm.geometry == Geometry::axisymmetric)
     density_loop(ps, nl, GaussianRing{prm.h, prm.cutoff}, kernel_support(prm), rho_out);
-  } else {
-    const CubicSpline2D k{prm.h};
-    density_loop(ps, nl, PlaneSpline{k}, kernel_support(prm), rho_out);
-    // The spline's self term is not in the list (its gradient vanishes): add its value.
-    for (std::size_t i = 0; i < ps.size(); ++i) rho_out[i] += ps.m[i] * k.value(0.0);
-  }
+  else if (prm.kernel == KernelType::wendland_c2)
+    plane_density<WendlandC2_2D>(ps, nl, prm, rho_out);
+  else
+    plane_density<CubicSpline2D>(ps, nl, prm, rho_out);
 }
 
 }  // namespace csph
-

@@ -6,9 +6,16 @@
 // same loop with the cubic B-spline and every hoop average set to 1 (I1/I0 = I2/I0 = 1), which
 // turns each ring term into its Cartesian counterpart and drops the hoop terms.
 //
+// With a compact kernel (kernel.type "cubic_spline" | "wendland_c2") the axisymmetric case
+// uses instead the area-weighted formulation of continuum_area.cpp (2D kernel in (r, z),
+// explicit hoop terms; method.md §1, last paragraph): see that file's header.
+//
 // Stress is compression-positive inside these sums (σ = P I − S, the paper's convention).
 // Inputs per particle: x, v, m, ρ, P, c, S; outputs: dv/dt, dρ/dt, de/dt, D, Ω_rz, max |μ_ij|.
 #pragma once
+
+#include <string>
+#include <vector>
 
 #include "core/particles.h"
 #include "io/snapshot.h"
@@ -16,10 +23,16 @@
 
 namespace csph {
 
+// The smoothing kernel (scene key kernel.type). gaussian_ring: axisymmetric only.
+enum class KernelType { gaussian_ring, cubic_spline, wendland_c2 };
+KernelType kernel_type_from_name(const std::string& name);  // throws std::invalid_argument
+const char* to_string(KernelType k);
+
 struct ContinuumParams {
   Geometry geometry = Geometry::axisymmetric;
+  KernelType kernel = KernelType::gaussian_ring;  // plane strain: a compact one
   double h = 0.0;
-  double cutoff = 2.0;          // Gaussian cut-off in units of h (the spline's is 2)
+  double cutoff = 2.0;          // Gaussian cut-off in units of h (the compact kernels' is 2)
   double alpha = 1.0, beta = 1.0;  // artificial viscosity
   bool energy = true;           // integrate the energy equation
   // Velocity-gradient correction (kernel.gradient_correction): false = the paper's plain sums;
@@ -40,5 +53,13 @@ void summation_density(const ParticleSet& ps, const NeighborList& nl, const Cont
 
 // The search radius of the kernel the parameters select.
 double kernel_support(const ContinuumParams& prm);
+
+// True for the area-weighted axisymmetric formulation (axisymmetric with a compact kernel).
+bool area_weighted(const ContinuumParams& prm);
+
+// The area-weighted formulation's loops (continuum_area.cpp); called through the two above.
+void area_weighted_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm);
+void area_weighted_density(const ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm,
+                           std::vector<double>& rho_out);
 
 }  // namespace csph

@@ -154,13 +154,11 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
   {
     const auto kn = root.child("kernel");
     const std::string def = sc.geometry == Geometry::axisymmetric ? "gaussian_ring" : "cubic_spline";
-    sc.kernel = kn ? kn->string("type", def, {"gaussian_ring", "cubic_spline"}) : def;
-    if (sc.geometry == Geometry::plane_strain && sc.kernel != "cubic_spline")
-      throw SceneError(file + ": kernel.type: expected \"cubic_spline\" for plane_strain geometry, got \"" +
-                       sc.kernel + "\"");
-    if (sc.geometry == Geometry::axisymmetric && sc.kernel != "gaussian_ring")
-      throw SceneError(file + ": kernel.type: expected \"gaussian_ring\" for axisymmetric geometry, got \"" +
-                       sc.kernel + "\"");
+    // Axisymmetric: the ring kernel, or a compact kernel with the area-weighted formulation.
+    sc.kernel = kn ? kn->string("type", def, {"gaussian_ring", "cubic_spline", "wendland_c2"}) : def;
+    if (sc.geometry == Geometry::plane_strain && sc.kernel == "gaussian_ring")
+      throw SceneError(file + ": kernel.type: expected \"cubic_spline\" or \"wendland_c2\" for plane_strain "
+                       "geometry, got \"gaussian_ring\" (the ring kernel is axisymmetric)");
     sc.kernel_cutoff = kn ? kn->number("cutoff", 2.0, Bounds::range(1.5, 5.0)) : 2.0;
     sc.gradient_correction =
         kn ? kn->string("gradient_correction", "none", {"none", "normalized"}) : "none";

@@ -130,7 +130,7 @@ struct SceneDesc {
   std::string mass = "volume";  // "volume": m = ρ0 V;  "eq13": paper Eq. 13
 
   // kernel
-  std::string kernel = "gaussian_ring";  // axisymmetric default; plane strain: "cubic_spline"
+  std::string kernel = "gaussian_ring";  // | "cubic_spline" | "wendland_c2" (plane strain: not the ring)
   double kernel_cutoff = 2.0;             // Gaussian cut-off radius in units of h
   std::string gradient_correction = "none";  // "none" (paper) | "normalized" (see continuum.h)
 

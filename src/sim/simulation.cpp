@@ -48,6 +48,7 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   }
 
   cprm_.geometry = scene_.geometry;
+  cprm_.kernel = kernel_type_from_name(scene_.kernel);
   cprm_.h = scene_.h;
   cprm_.cutoff = scene_.kernel_cutoff;
   cprm_.alpha = scene_.visc_alpha;
@@ -56,12 +57,14 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   cprm_.correct_gradient = scene_.gradient_correction == "normalized";
 
   const bool axi = scene_.geometry == Geometry::axisymmetric;
-  filter_.include_self = axi;  // the ring kernel's self term (see continuum.h)
+  filter_.include_self = axi;  // the ring kernel's self term; the area form's self image
   const bool multi = scene_.bodies.size() > 1;
   filter_.same_body_only = scene_.contact.method != "rsph";
   skin_ = 0.1 * scene_.h;
 
-  modules_.push_back(axi ? "continuum_ring_kernel" : "continuum_cubic_spline");
+  if (!axi) modules_.push_back(std::string("continuum_") + to_string(cprm_.kernel));
+  else if (area_weighted(cprm_)) modules_.push_back(std::string("continuum_area_weighted_") + to_string(cprm_.kernel));
+  else modules_.push_back("continuum_ring_kernel");
   if (cprm_.correct_gradient) modules_.push_back("gradient_correction");
   modules_.push_back("eos_mie_gruneisen");
   if (any_strength) modules_.push_back("elasticity_jaumann");

@@ -1,0 +1,274 @@
+// The area-weighted axisymmetric formulation (compact kernels, continuum_area.cpp): operators on
+// linear and quadratic fields away from and next to the axis, a uniform stress, the energy
+// equation's sign, summation density, exact axial momentum and the momentum–energy duality.
+//
+// Reference figures of the ring kernel on the same lattice (tests/unit/operators_test.cpp,
+// NPH 1.65, converged 4h cut-off): L_rr of U^r = λr 2.5 % off in the first five rows, L_zz of
+// U^z = λz 3.5 % on the first row, a uniform pressure leaves |a| = 3.2 % of P/(ρ d0) there.
+// Every bound below is a measured figure rounded up (the measured value is in the comment).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "support.h"
+
+using namespace csph;
+
+namespace {
+
+struct Block {
+  ParticleSet ps;
+  ContinuumParams prm;
+  NeighborList nl;
+  double d0;
+};
+
+Block make_block(KernelType k, bool correct = false, int nr = 30, int nz = 30, double nph = 1.65,
+                 double r0 = 0.0) {
+  Block b;
+  b.d0 = 1e-4 / nph;
+  b.ps = test::lattice(Geometry::axisymmetric, nr, nz, b.d0);
+  if (r0 > 0.0)  // shift the block off the axis (masses follow the ring radius)
+    for (std::size_t i = 0; i < b.ps.size(); ++i) {
+      b.ps.x[i][0] += r0;
+      b.ps.m[i] = 7850.0 * b.d0 * b.d0 * 2.0 * M_PI * b.ps.x[i][0];
+    }
+  b.prm.geometry = Geometry::axisymmetric;
+  b.prm.kernel = k;
+  b.prm.h = 1e-4;
+  b.prm.alpha = b.prm.beta = 0.0;
+  b.prm.correct_gradient = correct;
+  b.nl = test::neighbors(b.ps, b.prm);
+  return b;
+}
+
+// Interior: farther than the support from the outer radius and the z ends (the axis is inside).
+bool interior(const Block& b, std::size_t i) {
+  const double reach = kernel_support(b.prm) + b.d0;
+  double rmax = 0, zmax = 0;
+  for (const auto& x : b.ps.x) { rmax = std::max(rmax, x[0]); zmax = std::max(zmax, std::abs(x[1])); }
+  return b.ps.x[i][0] < rmax - reach && std::abs(b.ps.x[i][1]) < zmax - reach;
+}
+bool near_axis(const Block& b, std::size_t i) { return b.ps.x[i][0] < 5.0 * b.d0; }
+
+// Worst errors near the axis (first five rows) and beyond, of one measured quantity.
+struct Errors {
+  double near = 0, far = 0;
+  void add(bool is_near, double e) { (is_near ? near : far) = std::max(is_near ? near : far, std::abs(e)); }
+};
+
+const char* name(KernelType k) { return to_string(k); }
+
+}  // namespace
+
+TEST_CASE("area-weighted: velocity gradient of U^r = λr and U^z = λz, every row", "[unit][area]") {
+  // Linear fields smooth through the axis: the images make the first rows as good as the
+  // interior, so the error is the lattice's second-moment sum Σ A g d_r² − 1, the same on every
+  // row. Measured (NPH 1.65): cubic spline 8.6e-3, Wendland C2 5.7e-3, near and far alike. The
+  // ring kernel (converged 4h cut-off): 2.5 % near the axis, 1e-4 beyond; with the paper's 2h
+  // cut-off 6.7 % everywhere.
+  const double lambda = 100.0;
+  for (KernelType k : {KernelType::cubic_spline, KernelType::wendland_c2}) {
+    Block b = make_block(k);
+    for (std::size_t i = 0; i < b.ps.size(); ++i) b.ps.v[i] = Vec2(lambda * b.ps.x[i][0], 0.0);
+    continuum_rates(b.ps, b.nl, b.prm);
+    Errors rr, tt, zz;
+    for (std::size_t i = 0; i < b.ps.size(); ++i) {
+      if (!interior(b, i)) continue;
+      rr.add(near_axis(b, i), b.ps.D[i].rr / lambda - 1.0);
+      tt.add(near_axis(b, i), b.ps.D[i].tt / lambda - 1.0);
+      zz.add(near_axis(b, i), b.ps.D[i].zz / lambda);
+    }
+    for (std::size_t i = 0; i < b.ps.size(); ++i) b.ps.v[i] = Vec2(0.0, lambda * b.ps.x[i][1]);
+    continuum_rates(b.ps, b.nl, b.prm);
+    Errors lzz;
+    for (std::size_t i = 0; i < b.ps.size(); ++i)
+      if (interior(b, i)) lzz.add(near_axis(b, i), b.ps.D[i].zz / lambda - 1.0);
+    INFO(name(k) << ": U^r = λr: L_rr near " << rr.near << ", far " << rr.far << "; L_tt near " << tt.near
+                 << ", far " << tt.far << "; |L_zz| " << std::max(zz.near, zz.far) << "; U^z = λz: L_zz near "
+                 << lzz.near << ", far " << lzz.far);
+    const double bound = k == KernelType::cubic_spline ? 1e-2 : 7e-3;
+    CHECK(std::max({rr.near, rr.far, tt.near, tt.far, lzz.near, lzz.far}) < bound);
+    CHECK(std::max(zz.near, zz.far) < 1e-9);
+  }
+}
+
+TEST_CASE("area-weighted: normalized gradient makes linear fields exact on every row", "[unit][area]") {
+  const double lambda = 100.0;
+  for (KernelType k : {KernelType::cubic_spline, KernelType::wendland_c2}) {
+    Block b = make_block(k, true);
+    for (std::size_t i = 0; i < b.ps.size(); ++i)
+      b.ps.v[i] = Vec2(lambda * b.ps.x[i][0], 0.5 * lambda * b.ps.x[i][1]);
+    continuum_rates(b.ps, b.nl, b.prm);
+    double worst = 0;
+    for (std::size_t i = 0; i < b.ps.size(); ++i) {
+      if (!interior(b, i)) continue;
+      worst = std::max({worst, std::abs(b.ps.D[i].rr / lambda - 1.0), std::abs(b.ps.D[i].tt / lambda - 1.0),
+                        std::abs(b.ps.D[i].zz / lambda - 0.5), std::abs(b.ps.D[i].rz / lambda)});
+    }
+    INFO(name(k) << ": worst error " << worst);
+    CHECK(worst < 1e-9);
+  }
+}
+
+TEST_CASE("area-weighted: velocity gradient of a quadratic field", "[unit][area]") {
+  // U = (λ r z, κ (r² + z²)) is smooth through the axis (U^r odd, U^z even in r):
+  // L_rr = λz, L_rz = λr, L_zr = 2κr, L_zz = 2κz, L_θθ = λz. Errors relative to the local
+  // gradient scale λ(r + |z| + h). The plain sums carry the lattice's moment-sum error (as for
+  // linear fields); the normalized gradient removes it and leaves the second-order truncation.
+  // Measured, cubic spline, NPH 1.65: plain 8.6e-3 on every row; normalized: round-off (measured 4e-15: the symmetric lattice
+  // cancels the second-order term, and the correction the moment error).
+  const double lambda = 1e6, kappa = 5e5, h = 1e-4;
+  for (bool correct : {false, true}) {
+    Block b = make_block(KernelType::cubic_spline, correct);
+    for (std::size_t i = 0; i < b.ps.size(); ++i) {
+      const double r = b.ps.x[i][0], z = b.ps.x[i][1];
+      b.ps.v[i] = Vec2(lambda * r * z, kappa * (r * r + z * z));
+    }
+    continuum_rates(b.ps, b.nl, b.prm);
+    Errors e;
+    for (std::size_t i = 0; i < b.ps.size(); ++i) {
+      if (!interior(b, i)) continue;
+      const double r = b.ps.x[i][0], z = b.ps.x[i][1];
+      const double Lrz = lambda * r, Lzr = 2 * kappa * r;
+      const double err = std::max({std::abs(b.ps.D[i].rr - lambda * z), std::abs(b.ps.D[i].tt - lambda * z),
+                                   std::abs(b.ps.D[i].zz - 2 * kappa * z),
+                                   std::abs(b.ps.D[i].rz - 0.5 * (Lrz + Lzr)),
+                                   std::abs(b.ps.spin[i] - 0.5 * (Lrz - Lzr))});
+      e.add(near_axis(b, i), err / (lambda * (r + std::abs(z) + h)));
+    }
+    INFO((correct ? "normalized" : "plain") << ": worst relative error near the axis " << e.near << ", beyond "
+                                             << e.far);
+    CHECK(std::max(e.near, e.far) < (correct ? 1e-12 : 1e-2));
+  }
+}
+
+TEST_CASE("area-weighted: hoop rate of a uniform radial velocity", "[unit][area]") {
+  // U^r = const: L_θθ = U/r exactly, L_rr = 0 (the odd image makes U^r a step through the
+  // axis, so the first rows see it). Measured beyond the tenth row: L_tt 8.6e-3 (the moment
+  // sum, as above), |L_rr|·r/U below 1e-15 (lattice symmetry). The ring kernel: 1 % and 1.3 %.
+  Block b = make_block(KernelType::cubic_spline, false, 50, 24);
+  const double u = 3.0;
+  for (auto& v : b.ps.v) v = Vec2(u, 0.0);
+  continuum_rates(b.ps, b.nl, b.prm);
+  double worst_tt = 0, worst_rr = 0;
+  for (std::size_t i = 0; i < b.ps.size(); ++i) {
+    if (!interior(b, i) || b.ps.x[i][0] < 10.0 * b.d0) continue;
+    const double ltt = u / b.ps.x[i][0];
+    worst_tt = std::max(worst_tt, std::abs(b.ps.D[i].tt / ltt - 1.0));
+    worst_rr = std::max(worst_rr, std::abs(b.ps.D[i].rr / ltt));
+  }
+  INFO("L_tt error " << worst_tt << ", |L_rr|/(U/r) " << worst_rr);
+  CHECK(worst_tt < 1e-2);
+  CHECK(worst_rr < 1e-9);
+}
+
+TEST_CASE("area-weighted: a uniform stress exerts no force, on the axis included", "[unit][area]") {
+  // σ_rr = σ_θθ = P − s, σ_zz = P + 2s, σ_rz = 0 is a uniform 3D stress (equilibrium). The hoop
+  // force σθθ·G/(ρη) cancels the i-terms' ∂η/∂r exactly and the j-terms vanish by the
+  // symmetry of the lattice with its images, so the acceleration is round-off on every row
+  // (the ring kernel: 3.2 % of P/(ρ d0) near the axis).
+  for (KernelType k : {KernelType::cubic_spline, KernelType::wendland_c2}) {
+    for (bool correct : {false, true}) {
+      Block b = make_block(k, correct);
+      const double P = 1e8, s = 3e7;
+      for (std::size_t i = 0; i < b.ps.size(); ++i) {
+        b.ps.p[i] = P;
+        b.ps.S[i] = Sym4{s, -2 * s, 0.0, s};
+      }
+      continuum_rates(b.ps, b.nl, b.prm);
+      const double scale = P / (7850.0 * b.d0);
+      Errors a;
+      for (std::size_t i = 0; i < b.ps.size(); ++i)
+        if (interior(b, i)) a.add(near_axis(b, i), b.ps.dv[i].norm() / scale);
+      INFO(name(k) << (correct ? ", normalized" : "") << ": |a|/(P/ρd0) near the axis " << a.near << ", beyond "
+                   << a.far);
+      CHECK(a.near < 1e-10);
+      CHECK(a.far < 1e-10);
+    }
+  }
+}
+
+TEST_CASE("area-weighted: energy equation, uniform radial expansion under pressure", "[unit][area]") {
+  // div U = 2λ, so de/dt = −2λP/ρ; to the moment-sum error (measured 8.6e-3), axis included.
+  Block b = make_block(KernelType::cubic_spline);
+  const double lambda = 50.0, P = 1e8;
+  for (std::size_t i = 0; i < b.ps.size(); ++i) {
+    b.ps.v[i] = Vec2(lambda * b.ps.x[i][0], 0.0);
+    b.ps.p[i] = P;
+  }
+  continuum_rates(b.ps, b.nl, b.prm);
+  double worst = 0;
+  for (std::size_t i = 0; i < b.ps.size(); ++i)
+    if (interior(b, i)) worst = std::max(worst, std::abs(b.ps.de[i] / (-2.0 * lambda * P / 7850.0) - 1.0));
+  INFO("worst relative error of de/dt " << worst);
+  CHECK(worst < 1e-2);
+}
+
+TEST_CASE("area-weighted: summation density of a uniform lattice, axis included", "[unit][area]") {
+  // η = Σ ±m_j W smooths the odd-extended 2πρr, exact for a linear function up to the
+  // lattice's zeroth-moment sum. Measured: cubic spline 2.3e-3, Wendland C2 3.6e-3, the same on
+  // every row (the ring kernel: +3 % on the first row, 1e-3 beyond the third).
+  for (KernelType k : {KernelType::cubic_spline, KernelType::wendland_c2}) {
+    Block b = make_block(k);
+    std::vector<double> rho;
+    summation_density(b.ps, b.nl, b.prm, rho);
+    Errors e;
+    for (std::size_t i = 0; i < b.ps.size(); ++i)
+      if (interior(b, i)) e.add(near_axis(b, i), rho[i] / 7850.0 - 1.0);
+    INFO(name(k) << ": density error near the axis " << e.near << ", beyond " << e.far);
+    CHECK(std::max(e.near, e.far) < (k == KernelType::cubic_spline ? 3e-3 : 5e-3));
+  }
+}
+
+namespace {
+
+// A jittered lattice with random velocities, pressures and deviatoric stresses.
+Block random_block(KernelType k, double r0, double alpha) {
+  Block b = make_block(k, false, 16, 16, 1.65, r0);
+  b.prm.alpha = b.prm.beta = alpha;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < b.ps.size(); ++i) {
+    b.ps.x[i] += 0.2 * b.d0 * Vec2(u(rng), u(rng));
+    b.ps.x[i][0] = std::abs(b.ps.x[i][0]);
+    b.ps.v[i] = Vec2(20 * u(rng), 20 * u(rng));
+    b.ps.rho[i] = 7850.0 * (1 + 0.01 * u(rng));
+    b.ps.p[i] = 1e8 * u(rng);
+    const double srr = 3e7 * u(rng), szz = 3e7 * u(rng);
+    b.ps.S[i] = Sym4{srr, szz, 2e7 * u(rng), -srr - szz};
+  }
+  b.nl = test::neighbors(b.ps, b.prm);
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("area-weighted: axial momentum exact, energy dual away from the axis", "[unit][area]") {
+  // The z-components of the pair forces are antisymmetric: Σ m dv_z = 0 to round-off, whatever
+  // the fields, next to the axis too (images carry no axial force). Away from the axis
+  // (r > 2h everywhere), momentum and energy use the same pair brackets and the hoop force is
+  // dual to the hoop work: Σ m (v·dv + de) = 0 to round-off, viscosity included. Next to the
+  // axis the images' radial stress terms are not dual to their gradient terms: the mismatch is
+  // measured: 2.6e-4 of the power scale Σ m |v·dv| with these random fields (a rod's energy
+  // balance is tested in tests/cases/area_weighted_rod_test.cpp).
+  for (KernelType k : {KernelType::cubic_spline, KernelType::wendland_c2}) {
+    for (double r0 : {0.0, 3e-4}) {
+      Block b = random_block(k, r0, 1.0);
+      continuum_rates(b.ps, b.nl, b.prm);
+      double pz = 0, pz_scale = 0, power = 0, power_scale = 0;
+      for (std::size_t i = 0; i < b.ps.size(); ++i) {
+        pz += b.ps.m[i] * b.ps.dv[i][1];
+        pz_scale += std::abs(b.ps.m[i] * b.ps.dv[i][1]);
+        const double kin = b.ps.m[i] * b.ps.v[i].dot(b.ps.dv[i]);
+        power += kin + b.ps.m[i] * b.ps.de[i];
+        power_scale += std::abs(kin);
+      }
+      INFO(name(k) << ", block from r = " << r0 << ": Σ m dv_z / Σ|m dv_z| = " << pz / pz_scale
+                   << ", Σ m (v·dv + de) / Σ |m v·dv| = " << power / power_scale);
+      CHECK(std::abs(pz / pz_scale) < 1e-12);
+      if (r0 > 0.0) CHECK(std::abs(power / power_scale) < 1e-12);
+      else CHECK(std::abs(power / power_scale) < 1e-3);
+    }
+  }
+}
