@@ -20,9 +20,10 @@
 int bench_main(const std::string& scene_path, const std::vector<std::string>& sets, long steps,
                const std::vector<int>& threads) {
   const csph::SceneDesc scene = csph::load_scene(scene_path, sets);
-  std::printf("scene %s: geometry %s, h = %g m, nph = %g, kernel %s (cut-off %gh), contact %s\n",
-              scene.file.c_str(), csph::to_string(scene.geometry), scene.h, scene.nph,
-              scene.kernel.c_str(), scene.kernel_cutoff, scene.contact.method.c_str());
+  std::printf("scene %s: geometry %s, h = %g m, nph = %g, kernel %s (%s %gh), contact %s\n",
+              scene.file.c_str(), csph::to_string(scene.geometry), scene.h, scene.nph, scene.kernel.c_str(),
+              scene.kernel == "gaussian_ring" ? "cut-off" : "support",
+              scene.kernel == "gaussian_ring" ? scene.kernel_cutoff : 2.0, scene.contact.method.c_str());
   std::printf("%8s %10s %8s %16s %10s %10s %12s\n", "threads", "particles", "steps", "particle-steps/s",
               "ms/step", "contact %", "peak MB");
   for (int nt : threads) {

@@ -16,39 +16,18 @@ using namespace csph;
 
 namespace {
 
-struct Block {
-  ParticleSet ps;
-  ContinuumParams prm;
-  NeighborList nl;
-  double d0;
-};
+using Block = test::LatticeBlock;
 
 Block make_block(KernelType k, bool correct = false, int nr = 30, int nz = 30, double nph = 1.65,
                  double r0 = 0.0) {
-  Block b;
-  b.d0 = 1e-4 / nph;
-  b.ps = test::lattice(Geometry::axisymmetric, nr, nz, b.d0);
-  if (r0 > 0.0)  // shift the block off the axis (masses follow the ring radius)
-    for (std::size_t i = 0; i < b.ps.size(); ++i) {
-      b.ps.x[i][0] += r0;
-      b.ps.m[i] = 7850.0 * b.d0 * b.d0 * 2.0 * M_PI * b.ps.x[i][0];
-    }
-  b.prm.geometry = Geometry::axisymmetric;
-  b.prm.kernel = k;
-  b.prm.h = 1e-4;
-  b.prm.alpha = b.prm.beta = 0.0;
-  b.prm.correct_gradient = correct;
-  b.nl = test::neighbors(b.ps, b.prm);
-  return b;
+  ContinuumParams prm;
+  prm.geometry = Geometry::axisymmetric;
+  prm.kernel = k;
+  prm.correct_gradient = correct;
+  return test::lattice_block(prm, nr, nz, nph, r0);
 }
 
-// Interior: farther than the support from the outer radius and the z ends (the axis is inside).
-bool interior(const Block& b, std::size_t i) {
-  const double reach = kernel_support(b.prm) + b.d0;
-  double rmax = 0, zmax = 0;
-  for (const auto& x : b.ps.x) { rmax = std::max(rmax, x[0]); zmax = std::max(zmax, std::abs(x[1])); }
-  return b.ps.x[i][0] < rmax - reach && std::abs(b.ps.x[i][1]) < zmax - reach;
-}
+bool interior(const Block& b, std::size_t i) { return test::lattice_interior(b, i); }
 bool near_axis(const Block& b, std::size_t i) { return b.ps.x[i][0] < 5.0 * b.d0; }
 
 // Worst errors near the axis (first five rows) and beyond, of one measured quantity.
@@ -148,19 +127,10 @@ TEST_CASE("area-weighted: hoop rate of a uniform radial velocity", "[unit][area]
   // axis, so the first rows see it). Measured beyond the tenth row: L_tt 8.6e-3 (the moment
   // sum, as above), |L_rr|·r/U below 1e-15 (lattice symmetry). The ring kernel: 1 % and 1.3 %.
   Block b = make_block(KernelType::cubic_spline, false, 50, 24);
-  const double u = 3.0;
-  for (auto& v : b.ps.v) v = Vec2(u, 0.0);
-  continuum_rates(b.ps, b.nl, b.prm);
-  double worst_tt = 0, worst_rr = 0;
-  for (std::size_t i = 0; i < b.ps.size(); ++i) {
-    if (!interior(b, i) || b.ps.x[i][0] < 10.0 * b.d0) continue;
-    const double ltt = u / b.ps.x[i][0];
-    worst_tt = std::max(worst_tt, std::abs(b.ps.D[i].tt / ltt - 1.0));
-    worst_rr = std::max(worst_rr, std::abs(b.ps.D[i].rr / ltt));
-  }
-  INFO("L_tt error " << worst_tt << ", |L_rr|/(U/r) " << worst_rr);
-  CHECK(worst_tt < 1e-2);
-  CHECK(worst_rr < 1e-9);
+  const test::HoopRateErrors e = test::uniform_radial_velocity(b, 3.0);
+  INFO("L_tt error " << e.tt << ", |L_rr|/(U/r) " << e.rr);
+  CHECK(e.tt < 1e-2);
+  CHECK(e.rr < 1e-9);
 }
 
 TEST_CASE("area-weighted: a uniform stress exerts no force, on the axis included", "[unit][area]") {
@@ -192,15 +162,7 @@ TEST_CASE("area-weighted: a uniform stress exerts no force, on the axis included
 TEST_CASE("area-weighted: energy equation, uniform radial expansion under pressure", "[unit][area]") {
   // div U = 2λ, so de/dt = −2λP/ρ; to the moment-sum error (measured 8.6e-3), axis included.
   Block b = make_block(KernelType::cubic_spline);
-  const double lambda = 50.0, P = 1e8;
-  for (std::size_t i = 0; i < b.ps.size(); ++i) {
-    b.ps.v[i] = Vec2(lambda * b.ps.x[i][0], 0.0);
-    b.ps.p[i] = P;
-  }
-  continuum_rates(b.ps, b.nl, b.prm);
-  double worst = 0;
-  for (std::size_t i = 0; i < b.ps.size(); ++i)
-    if (interior(b, i)) worst = std::max(worst, std::abs(b.ps.de[i] / (-2.0 * lambda * P / 7850.0) - 1.0));
+  const double worst = test::expansion_heating_error(b, 50.0, 1e8, true);
   INFO("worst relative error of de/dt " << worst);
   CHECK(worst < 1e-2);
 }

@@ -10,36 +10,19 @@ using namespace csph;
 
 namespace {
 
-struct Block {
-  ParticleSet ps;
-  ContinuumParams prm;
-  NeighborList nl;
-  double d0;
-};
+using Block = test::LatticeBlock;
 
 Block make_block(Geometry g, double cutoff, int nr = 40, int nz = 40, double nph = 1.65,
                  bool correct = false) {
-  Block b;
-  b.d0 = 1e-4 / nph;
-  b.ps = test::lattice(g, nr, nz, b.d0);
-  b.prm.geometry = g;
-  b.prm.h = 1e-4;
-  b.prm.cutoff = cutoff;
-  b.prm.alpha = b.prm.beta = 0.0;
-  b.prm.correct_gradient = correct;
-  b.nl = test::neighbors(b.ps, b.prm);
-  return b;
+  ContinuumParams prm;
+  prm.geometry = g;
+  prm.cutoff = cutoff;
+  prm.correct_gradient = correct;
+  return test::lattice_block(prm, nr, nz, nph);
 }
 
-// Interior: farther than the kernel support from the outer radius and the z ends.
 bool interior(const Block& b, std::size_t i, bool include_axis = true) {
-  const double reach = kernel_support(b.prm) + b.d0;
-  double rmax = 0, zmax = 0;
-  for (const auto& x : b.ps.x) { rmax = std::max(rmax, x[0]); zmax = std::max(zmax, std::abs(x[1])); }
-  const Vec2 x = b.ps.x[i];
-  // In plane strain the x = 0 edge is a free surface, not an axis.
-  const bool axis_ok = (include_axis && b.prm.geometry == Geometry::axisymmetric) || x[0] > reach;
-  return axis_ok && x[0] < rmax - reach && std::abs(x[1]) < zmax - reach;
+  return test::lattice_interior(b, i, include_axis);
 }
 
 
@@ -147,37 +130,17 @@ TEST_CASE("velocity gradient of a uniform axial translation and of U^z = λz", "
 TEST_CASE("hoop strain rate of a uniform radial velocity U^r = const", "[unit][operators]") {
   // method.md §1: L_θθ ≈ U^r/r_i and L_rr ≈ 0 from about ten rows off the axis.
   Block b = make_block(Geometry::axisymmetric, 4.0, 60, 30);
-  const double u = 3.0;
-  for (auto& v : b.ps.v) v = Vec2(u, 0.0);
-  continuum_rates(b.ps, b.nl, b.prm);
-  double worst_tt = 0, worst_rr = 0;
-  for (std::size_t i = 0; i < b.ps.size(); ++i) {
-    if (!interior(b, i) || b.ps.x[i][0] < 10.0 * b.d0) continue;
-    const double ltt = u / b.ps.x[i][0];
-    worst_tt = std::max(worst_tt, std::abs(b.ps.D[i].tt / ltt - 1.0));
-    worst_rr = std::max(worst_rr, std::abs(b.ps.D[i].rr / ltt));
-  }
-  INFO("worst relative error of L_tt " << worst_tt << ", |L_rr| relative to U/r " << worst_rr);
-  CHECK(worst_tt < 1e-2);
-  CHECK(worst_rr < 2e-2);  // measured 1.3 % at the tenth row, decaying like (d0/r)²
+  const test::HoopRateErrors e = test::uniform_radial_velocity(b, 3.0);
+  INFO("worst relative error of L_tt " << e.tt << ", |L_rr| relative to U/r " << e.rr);
+  CHECK(e.tt < 1e-2);
+  CHECK(e.rr < 2e-2);  // measured 1.3 % at the tenth row, decaying like (d0/r)²
 }
 
 TEST_CASE("energy equation: uniform radial expansion under pressure heats by −2λP/ρ", "[unit][operators]") {
   // method.md §1 sign test: div U = 2λ, so de/dt = −P div U / ρ = −2λP/ρ away from the axis.
   // The derivation rule puts the hoop term with a plus inside the braces; a minus would give −λP/ρ·(1 ± …).
   Block b = make_block(Geometry::axisymmetric, 4.0);
-  const double lambda = 50.0, P = 1e8;
-  for (std::size_t i = 0; i < b.ps.size(); ++i) {
-    b.ps.v[i] = Vec2(lambda * b.ps.x[i][0], 0.0);
-    b.ps.p[i] = P;
-  }
-  continuum_rates(b.ps, b.nl, b.prm);
-  double worst = 0;
-  for (std::size_t i = 0; i < b.ps.size(); ++i) {
-    if (!interior(b, i, false)) continue;
-    const double expect = -2.0 * lambda * P / b.ps.rho[i];
-    worst = std::max(worst, std::abs(b.ps.de[i] / expect - 1.0));
-  }
+  const double worst = test::expansion_heating_error(b, 50.0, 1e8, false);
   INFO("worst relative error of de/dt: " << worst);
   CHECK(worst < 2e-3);
 }
