@@ -205,12 +205,12 @@ void write_run_checkpoint(const Simulation& sim, const fs::path& dir, const json
   for (int k = 0; k + kCheckpointsKept < int(files.size()); ++k) fs::remove(files[k], ec);
 }
 
-// Temporary files a killed process left behind (write_file_atomic's *.tmp.<pid>).
+// Temporary files a killed process left behind (write_file_atomic's *.tmp.<pid>, the renderer's .*.png.tmp*).
 void remove_stale_temporaries(const fs::path& dir) {
   std::error_code ec;
   for (const char* sub : {"", "vtp", "png", "checkpoint"})
     for (const auto& e : fs::directory_iterator(dir / sub, ec))
-      if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path(), ec);
+      if (e.path().filename().string().find(".tmp") != std::string::npos) fs::remove(e.path(), ec);
 }
 
 }  // namespace

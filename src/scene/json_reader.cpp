@@ -1,6 +1,7 @@
 // Strict JSON reading for scene files (see json_reader.h).
 #include "scene/json_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -273,25 +274,58 @@ void JsonReader::check_all_read() const {
   throw SceneError(msg);
 }
 
+namespace {
+
+// The line and column (1-based) of byte `at` of `text`.
+std::string line_col(const std::string& text, std::size_t at) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t k = 0; k < std::min(at, text.size()); ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(col);
+}
+
+// A scene is a few levels deep; a hostile file nested a million levels deep would exhaust the
+// stack of the recursive steps after parsing (printing, walking). Refused before parsing.
+constexpr int kMaxJsonDepth = 64;
+
+void check_nesting(const std::string& text, const std::string& file) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (in_string) {
+      if (c == '\\') ++k;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        throw SceneError(file + ":" + line_col(text, k) + ": expected JSON nested at most " +
+                         std::to_string(kMaxJsonDepth) + " levels deep, got deeper");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+}  // namespace
+
 json parse_json_text(const std::string& text, const std::string& file) {
+  check_nesting(text, file);
   try {
     return json::parse(text, nullptr, true, /*ignore_comments=*/false);
   } catch (const json::parse_error& e) {
-    // Turn the byte offset into a line and column.
-    std::size_t line = 1, col = 1;
-    const std::size_t end = std::min<std::size_t>(e.byte, text.size());
-    for (std::size_t k = 0; k + 1 < end; ++k) {
-      if (text[k] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
     std::string what = e.what();
     const auto pos = what.find("syntax error");
     if (pos != std::string::npos) what = what.substr(pos);
-    throw SceneError(file + ":" + std::to_string(line) + ":" + std::to_string(col) +
+    // e.byte is 1-based: the error is at the byte before it
+    throw SceneError(file + ":" + line_col(text, e.byte > 0 ? e.byte - 1 : 0) +
                      ": expected valid JSON, got a " + what);
   } catch (const json::exception& e) {
     std::string what = e.what();

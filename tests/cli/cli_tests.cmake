@@ -58,6 +58,60 @@ check_refused(set_bad_json ${SRC}/configs/rod_impact.json "expected a JSON value
 check_refused(set_bad_index ${SRC}/configs/rod_impact.json "bodies.7" "--set;bodies.7.velocity=[0,1]")
 math(EXPR count "${count} + 4")
 
+# A file nested 200,000 levels deep (it crashed the reader's recursive steps once) and one over
+# the 16 MiB a scene may have.
+string(REPEAT "[" 200000 open)
+string(REPEAT "]" 200000 close)
+file(WRITE ${WORK}/very_deep.json "{\"name\": ${open}${close}}")
+check_refused(very_deep ${WORK}/very_deep.json "expected JSON nested at most 64 levels deep" "")
+string(REPEAT "                                                                " 16384 kb)  # 1 MiB
+string(REPEAT "${kb}" 17 pad)
+file(WRITE ${WORK}/huge.json "{${pad}}")
+check_refused(huge ${WORK}/huge.json "expected a scene file of at most 16 MiB" "")
+file(REMOVE ${WORK}/huge.json)
+math(EXPR count "${count} + 2")
+
+# Restart: a directory without checkpoints, and --set of a key a restart may not change.
+set(rdir ${WORK}/restart_src)
+execute_process(COMMAND ${CSPH} run ${SRC}/configs/rod_impact.json --out ${rdir} --quiet
+                        --set resolution.h=8e-4 --set time.max_steps=10 --set output.checkpoint_every_steps=5
+                        --set output.render.enabled=false RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(SEND_ERROR "restart set-up run failed (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${CSPH} run --restart ${rdir} --quiet --set resolution.h=1e-4
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+string(FIND "${err}" "resolution.h: expected time.end_s" pos)
+if(NOT rc EQUAL 2 OR pos EQUAL -1)
+  message(SEND_ERROR "restart --set resolution.h: expected exit 2 naming the key, got ${rc}: ${err}")
+endif()
+file(MAKE_DIRECTORY ${WORK}/no_checkpoints)
+execute_process(COMMAND ${CSPH} run --restart ${WORK}/no_checkpoints --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+string(FIND "${err}" "no checkpoint to restart from" pos)
+if(rc EQUAL 0 OR pos EQUAL -1)
+  message(SEND_ERROR "restart without checkpoints: expected a refusal, got ${rc}: ${err}")
+endif()
+
+# Outputs that cannot be written are a clear error (exit 4), not a crash: a path under a
+# regular file, and a file-size limit that a frame exceeds (writes fail with EFBIG).
+file(WRITE ${WORK}/a_file.txt "not a directory")
+execute_process(COMMAND ${CSPH} run ${SRC}/configs/rod_impact.json --out ${WORK}/a_file.txt/sub --quiet
+                        --set time.max_steps=2
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+string(FIND "${err}" "cannot create the output directory" pos)
+if(NOT rc EQUAL 4 OR pos EQUAL -1)
+  message(SEND_ERROR "unwritable output directory: expected exit 4 and a message, got ${rc}: ${err}")
+endif()
+execute_process(COMMAND sh -c "ulimit -f 64; exec \"$0\" run \"$1\" --out \"$2\" --quiet --set resolution.h=4e-4 --set time.max_steps=5 --set output.render.enabled=false"
+                        ${CSPH} ${SRC}/configs/rod_impact.json ${WORK}/full_disk
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+string(FIND "${err}" "File too large" pos)
+if(NOT rc EQUAL 4 OR pos EQUAL -1)
+  message(SEND_ERROR "file-size limit: expected exit 4 naming the error, got ${rc}: ${err}")
+else()
+  message(STATUS "ok   full disk: ${err}")
+endif()
+
 # A non-empty output directory is refused without --overwrite (exit 4, nothing replaced).
 file(MAKE_DIRECTORY ${WORK}/nonempty)
 file(WRITE ${WORK}/nonempty/mine.txt "user data")

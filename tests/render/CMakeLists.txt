@@ -7,6 +7,7 @@ add_executable(csph_render_tests
   test_field_view.cpp
   test_frame_renderer.cpp
   test_frame_sink.cpp
+  test_kill_restart.cpp
   test_plot.cpp
   test_rod_theory.cpp
   test_solver_vtp.cpp
