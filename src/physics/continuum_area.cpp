@@ -34,6 +34,13 @@
 //     antisymmetric, so an axial stress gradient within 2h of the axis sees the cut kernel;
 //   - the viscosity acts between a particle and the images in r only (it resists convergence on
 //     the axis); its heating is that force's work, so it conserves energy.
+// Known limit near the axis (tests/unit/area_weighted_test.cpp, measured on the first five
+// rows): a uniform stress and linear velocity fields are exact there, but a stress gradient is
+// not — an axial one is 38 % off (no images in the axial momentum: the first rows see a cut
+// kernel), a radial quadratic one 116 % of the gradient one h out (the sums smooth ∇(η s) and
+// divide by η ∝ r, so their O(h²) smoothing error grows like h²/r²). The ring kernel: 3 % and
+// 2 %. A difference-form radial equation cures the second on a lattice but ran unstable in the
+// rod impact.
 // The images' radial stress terms are not dual to the gradient's image terms, so within 2h of
 // the axis energy is conserved only to the discretisation error (measured in
 // tests/unit/area_weighted_test.cpp and the rod case). r̃ keeps the 1/r terms finite for a

@@ -159,6 +159,62 @@ TEST_CASE("area-weighted: a uniform stress exerts no force, on the axis included
   }
 }
 
+namespace {
+
+// Accelerations of P = P0 + k z (dv_z/dt = −k/ρ) and of P = P0 + k r²/h (even in r, smooth
+// through the axis: dv_r/dt = −2kr/(hρ)); worst errors relative to k/ρ and to 2k(r + h)/(hρ)
+// (the radial gradient's size one smoothing length out), near the axis and beyond.
+struct GradientErrors {
+  Errors axial, radial;
+};
+GradientErrors pressure_gradients(Block b) {
+  const double k = 1e12, P0 = 1e8, h = b.prm.h, rho = 7850.0;
+  GradientErrors e;
+  for (std::size_t i = 0; i < b.ps.size(); ++i) b.ps.p[i] = P0 + k * b.ps.x[i][1];
+  continuum_rates(b.ps, b.nl, b.prm);
+  for (std::size_t i = 0; i < b.ps.size(); ++i)
+    if (interior(b, i)) e.axial.add(near_axis(b, i), b.ps.dv[i][1] / (-k / rho) - 1.0);
+  for (std::size_t i = 0; i < b.ps.size(); ++i) b.ps.p[i] = P0 + k * b.ps.x[i][0] * b.ps.x[i][0] / h;
+  continuum_rates(b.ps, b.nl, b.prm);
+  for (std::size_t i = 0; i < b.ps.size(); ++i) {
+    if (!interior(b, i)) continue;
+    const double r = b.ps.x[i][0];
+    e.radial.add(near_axis(b, i), (b.ps.dv[i][0] + 2.0 * k * r / (h * rho)) / (2.0 * k * (r + h) / (h * rho)));
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("area-weighted: pressure gradients beyond 2h of the axis", "[unit][area]") {
+  // The lattice's moment sum, as for the velocity gradient: measured 8.6e-3 axial, 2.5e-2 radial
+  // (the quadratic field's O(h²) smoothing term at r ≈ 2h; the ring kernel: 5e-6).
+  const GradientErrors a = pressure_gradients(make_block(KernelType::cubic_spline));
+  INFO("axial " << a.axial.far << ", radial " << a.radial.far);
+  CHECK(a.axial.far < 1e-2);
+  CHECK(a.radial.far < 3e-2);
+}
+
+TEST_CASE("area-weighted: pressure gradients within 2h of the axis, to the ring kernel's 5 %",
+          "[unit][area][!mayfail]") {
+  // Known gap, measured on the first five rows: axial 38 %, radial 116 % of the gradient one h
+  // out. The ring kernel on the same lattice (converged 4h cut-off): 3.0 % and 1.9 %.
+  // Axial: the axial momentum takes no images (they would break its pairwise antisymmetry), so
+  // the first rows see a cut kernel. Radial: the sums smooth ∇(η s) and divide by η ∝ r, so
+  // their O(h²) smoothing error grows like h²/r² on the first rows. A difference-form radial
+  // equation (measured: 0.6 % here) ran unstable in the rod impact, so it is not used. A uniform
+  // stress and linear velocity fields are exact there (tests above), and the flyer plate's axis
+  // plateau matches the off-axis one (tests/cases/area_weighted_flyer_test.cpp).
+  ContinuumParams ring;
+  ring.cutoff = 4.0;
+  const GradientErrors a = pressure_gradients(make_block(KernelType::cubic_spline));
+  const GradientErrors g = pressure_gradients(test::lattice_block(ring, 30, 30, 1.65));
+  INFO("area-weighted: axial " << a.axial.near << ", radial " << a.radial.near << "; ring kernel: axial "
+                               << g.axial.near << ", radial " << g.radial.near);
+  CHECK(a.axial.near < 0.05);
+  CHECK(a.radial.near < 0.05);
+}
+
 TEST_CASE("area-weighted: energy equation, uniform radial expansion under pressure", "[unit][area]") {
   // div U = 2λ, so de/dt = −2λP/ρ; to the moment-sum error (measured 8.6e-3), axis included.
   Block b = make_block(KernelType::cubic_spline);
