@@ -202,7 +202,10 @@ TEST_CASE("area-weighted: pressure gradients within 2h of the axis, to the ring 
   // Axial: the axial momentum takes no images (they would break its pairwise antisymmetry), so
   // the first rows see a cut kernel. Radial: the sums smooth ∇(η s) and divide by η ∝ r, so
   // their O(h²) smoothing error grows like h²/r² on the first rows. A difference-form radial
-  // equation (measured: 0.6 % here) ran unstable in the rod impact, so it is not used. A uniform
+  // equation (measured: 0.6 % here) ran unstable in the rod impact, and scaling each pair's axial
+  // force by the symmetric 2/(R_i + R_j), R the real-to-imaged zz moment ratio (measured: axial
+  // 10 % here), raised the rod's energy error to 1.25 % without improving its contact, so
+  // neither is used. A uniform
   // stress and linear velocity fields are exact there (tests above), and the flyer plate's axis
   // plateau matches the off-axis one (tests/cases/area_weighted_flyer_test.cpp).
   ContinuumParams ring;
