@@ -13,7 +13,9 @@ add_executable(csph_case_tests main.cpp ${CSPH_CASE_TESTS})
 target_link_libraries(csph_case_tests PRIVATE csph_solver Catch2::Catch2)
 target_include_directories(csph_case_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(csph_case_tests PRIVATE CSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                   CSPH_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+                                                   CSPH_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                                                   CSPH_EXECUTABLE="$<TARGET_FILE:csph>")
+add_dependencies(csph_case_tests csph)  # stability_test.cpp runs the executable
 
 add_test(NAME unit COMMAND csph_unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit")

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cases/run_support.h"
 #include "cases/scene_support.h"
 #include "run/driver.h"
 #include "sim/simulation.h"
@@ -53,16 +54,11 @@ TEST_CASE("a step far above the stability limit stops the run as unstable, keepi
   // The run must stop with status "unstable", exit code 3, a message naming step, time and a
   // particle, and leave every frame written so far listed in frames.pvd.
   const std::string dir = std::string(CSPH_BINARY_DIR) + "/unstable_run";
-  std::filesystem::remove_all(dir);
   SceneDesc sc = load_scene(std::string(CSPH_SOURCE_DIR) + "/configs/rod_impact.json",
                             {"resolution.h=2e-4", "time.dt_s=null", "time.cfl=2.0", "time.end_s=1.2e-5",
                              "output.render.enabled=false"});
   Simulation sim(sc);
-  prepare_output_dir(dir, false);
-  RunOptions opt;
-  opt.out_dir = dir;
-  opt.quiet = true;
-  const RunResult r = run_scene(sim, opt);
+  const RunResult r = test::run_driver(sim, "unstable_run");
   INFO(r.message);
   CHECK(r.status == "unstable");
   CHECK(r.exit_code == 3);

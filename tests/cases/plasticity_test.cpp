@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cases/plate_support.h"
 #include "cases/scene_support.h"
 #include "material/eos_mie_gruneisen.h"
 #include "sim/simulation.h"
@@ -74,22 +75,8 @@ struct FlyerResult { double precursor, plateau; };
 // 2 mm from the impact face at radius `probe_r`. The elastic release from the back face reaches
 // the probe at 0.78 µs, the lateral release from r = 5 mm later.
 FlyerResult flyer_plate(double probe_r, double cutoff) {
-  const json lower = {{"type", "box"}, {"min", {0.0, -3e-3}}, {"max", {5e-3, 0.0}}};
-  const json upper = {{"type", "box"}, {"min", {0.0, 0.0}}, {"max", {5e-3, 3e-3}}};
-  json sc = test::base_scene("axisymmetric", json::array({test::body("lower", lower, 0, 100), test::body("upper", upper, 0, -100)}),
-                             "rsph", 0.76e-6);
-  sc["materials"] = {{"steel", steel_plastic()}};
-  sc["resolution"] = {{"h", 5e-5}, {"nph", 1.5}};
-  sc["kernel"] = {{"cutoff", cutoff}};
-  sc["time"] = {{"end_s", 0.76e-6}, {"cfl", 0.3}};
-  Simulation sim(test::scene(sc));
-  const auto& ps = sim.particles();
-  int probe = 0;
-  double best = 1e300;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double d = (ps.x[i] - Vec2(probe_r, -2e-3)).squaredNorm();
-    if (d < best) { best = d; probe = int(i); }
-  }
+  const test::ProbeTrace probe =
+      test::run_plate_impact({steel_plastic(), 100.0, 5e-3, 3e-3, 5e-5, 1.5, cutoff, 0.76e-6}, {Vec2(probe_r, -2e-3)})[0];
   // The precursor amplitude is read where the stress rises slowest between the elastic arrival
   // d/c_L and the plastic wave's d/U (U from the jump solution): the knee between the two
   // waves. The plateau is read between the plastic wave and the back-face release.
@@ -99,16 +86,9 @@ FlyerResult flyer_plate(double probe_r, double cutoff) {
   const double cl = std::sqrt((kRho0 * kC0 * kC0 + 4 * kG / 3) / kRho0);
   const double t_el = 2e-3 / cl, t_pl = 2e-3 / U;
   std::vector<std::pair<double, double>> rise;
-  double plat_sum = 0;
-  int plat_n = 0;
-  while (sim.time() < 0.76e-6) {
-    sim.advance();
-    REQUIRE(!sim.check());
-    const double s = ps.p[probe] - ps.S[probe].zz;  // compressive axial stress
-    const double t = sim.time();
-    if (t > t_el && t < t_pl) rise.emplace_back(t, s);
-    if (t > 0.64e-6 && t < 0.75e-6) { plat_sum += s; ++plat_n; }
-  }
+  for (std::size_t k = 0; k < probe.t.size(); ++k)
+    if (probe.t[k] > t_el && probe.t[k] < t_pl) rise.emplace_back(probe.t[k], probe.axial[k]);
+  const double plateau = probe.mean(probe.axial, 0.64e-6, 0.75e-6);
   double hel_sum = 0, slowest = 1e300;
   int hel_n = 1;
   const std::size_t w = 4;  // slope over 4 steps (≈ 0.01 µs)
@@ -117,7 +97,7 @@ FlyerResult flyer_plate(double probe_r, double cutoff) {
     const double slope = (rise[k + w].second - rise[k - w].second) / (rise[k + w].first - rise[k - w].first);
     if (slope < slowest) { slowest = slope; hel_sum = rise[k].second; }
   }
-  return {hel_sum / hel_n, plat_sum / plat_n};
+  return {hel_sum / hel_n, plateau};
 }
 
 void check_flyer(const FlyerResult& r) {

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "physics/contact.h"
+#include "run/driver.h"
 #include "scene/scene.h"
 #include "sim/simulation.h"
 
@@ -38,6 +40,18 @@ struct Series {
     return n ? sum / n : NAN;
   }
 };
+
+// Runs `sim` through the run driver, quietly, into a fresh `dir_name` under the test build
+// directory: the path a `csph run` takes, outputs and status included.
+inline RunResult run_driver(Simulation& sim, const std::string& dir_name) {
+  const std::string dir = std::string(CSPH_BINARY_DIR) + "/" + dir_name;
+  std::filesystem::remove_all(dir);
+  prepare_output_dir(dir, false);
+  RunOptions opt;
+  opt.out_dir = dir;
+  opt.quiet = true;
+  return run_scene(sim, opt);
+}
 
 // Runs `scene` to its end (or `end_s`), sampling every `every` steps. Probe 0 is the left mid.
 inline Series run(SceneDesc sc, int every = 5) {
