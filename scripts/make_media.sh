@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# Makes the README's figures in media/ (listed in media/README.md) from two runs of the rod
-# impact at the paper's resolution that it makes itself, with the project's own commands:
+# Makes the README's figures in media/ (listed in media/README.md) from runs at the paper's
+# resolution that it makes itself, with the project's own commands:
 #
 #   runs/rod_csph   configs/rod_impact.json (CSPH contact); about 4 min on 2 idle cores, 10-20 min
 #                   on a busy machine, RSPH about half that
 #   runs/rod_rsph   configs/rod_impact_rsph.json (conventional SPH), or rod_impact.json with
 #                   --set 'contact.method="rsph"' where that file does not exist
+#   runs/bp_csph    configs/ball_plate.json to its end, CFL steps (cfl 0.5, dt about 4.9 ns
+#                   instead of the scene's 1 ns: 5x fewer steps); 7,606 particles
+#   runs/bp_rsph    the same with --set 'contact.method="rsph"'
 #
-# Usage: bash scripts/make_media.sh [--reuse]
+# Usage: bash scripts/make_media.sh [--reuse] [--only rod|ball_plate]
 #   --reuse   keep a run whose DIR/summary.json says "completed" instead of running it again
+#   --only    make one case's figures only
 # Environment: CSPH (default build/csph), RUNS (default runs), MEDIA (default media).
-# Runs one simulation at a time. Needs a built csph (cmake --build build -j2).
+# Runs one simulation at a time. Needs a built csph (cmake --build build -j2), and ImageMagick
+# (convert) and ffmpeg for the ball-plate side-by-side figures and animation.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -18,12 +23,18 @@ CSPH=${CSPH:-build/csph}
 RUNS=${RUNS:-runs}
 MEDIA=${MEDIA:-media}
 REUSE=0
-for arg in "$@"; do
-  case "$arg" in
+ONLY=all
+while [[ $# -gt 0 ]]; do
+  case "$1" in
     --reuse) REUSE=1 ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "make_media.sh: unknown argument '$arg' (try --help)" >&2; exit 2 ;;
+    --only)
+      ONLY=${2:-}
+      [[ $ONLY == rod || $ONLY == ball_plate ]] || { echo "make_media.sh: --only takes rod or ball_plate" >&2; exit 2; }
+      shift ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "make_media.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
+  shift
 done
 if [[ ! -x "$CSPH" ]]; then
   echo "make_media.sh: no csph executable at $CSPH (build it: cmake --build build -j2)" >&2
@@ -45,6 +56,25 @@ run() {
   echo "   done in $((SECONDS - t0)) s"
 }
 
+# frame_index DIR T: the index (NNNNN) of DIR's frame nearest T seconds, from DIR/frames.pvd;
+# T = end: its last frame.
+frame_index() {
+  awk -v t="$2" '
+    /<DataSet/ { if (match($0, /timestep="[^"]*"/)) {
+        ts = substr($0, RSTART + 10, RLENGTH - 11) + 0; d = ts - t; if (d < 0) d = -d;
+        if (t == "end" || n == 0 || d < best) { best = d; k = n } n++ } }
+    END { printf "%05d", k }' "$1/frames.pvd"
+}
+
+# frame_time DIR NNNNN: the simulated time of that frame, in µs.
+frame_time() {
+  awk -v k="$2" '
+    /<DataSet/ { if (n == k + 0 && match($0, /timestep="[^"]*"/)) printf "%.0f", substr($0, RSTART + 10, RLENGTH - 11) * 1e6; n++ }' \
+    "$1/frames.pvd"
+}
+
+# ---- Rod impact (paper Tables 1-2, Figs. 6-9) ----
+rod_media() {
 run "$RUNS/rod_csph" configs/rod_impact.json
 if [[ -f configs/rod_impact_rsph.json ]]; then
   run "$RUNS/rod_rsph" configs/rod_impact_rsph.json
@@ -83,11 +113,7 @@ RSPH_DIR=$RUNS/rod_rsph
 # A rendered frame: pressure of the CSPH run at 6 µs. Portrait (the rods are 40 mm by 2 mm), and
 # a fixed ±200 MPa range: the run's own min/max is set by a few particles at the contact face.
 "$CSPH" render "$CSPH_DIR" --field pressure --range -2e8 2e8 --size 560x1280
-frame=$(awk -v t=6e-6 '
-  /<DataSet/ { if (match($0, /timestep="[^"]*"/)) {
-      ts = substr($0, RSTART + 10, RLENGTH - 11) + 0; d = ts - t; if (d < 0) d = -d;
-      if (n == 0 || d < best) { best = d; k = n } n++ } }
-  END { printf "%05d", k }' "$CSPH_DIR/frames.pvd")
+frame=$(frame_index "$CSPH_DIR" 6e-6)
 cp "$CSPH_DIR/png/pressure_$frame.png" "$MEDIA/rod_pressure_csph_6us.png"
 echo "csph render: copied $CSPH_DIR/png/pressure_$frame.png to $MEDIA/rod_pressure_csph_6us.png"
 
@@ -103,4 +129,93 @@ for d in "$CSPH_DIR" "$RSPH_DIR"; do
     END { printf "%s: at t = %.3g us, mean v_z left %.3f m/s, right %.3f m/s\n", name, t * 1e6, l, r }' \
     "$d/history.csv"
 done
+}
+
+# ---- Steel ball into a clamped steel plate (paper Tables 3-4, Figs. 10-14) ----
+# side_by_side RSPH_DIR CSPH_DIR FIELD NNNNN OUT: the two runs' own frames of FIELD (rendered
+# while running, zoomed on the contact by output.render.region, fixed colour ranges) next to
+# each other, each titled with its method.
+side_by_side() {
+  local rsph=$1 csph=$2 field=$3 k=$4 out=$5
+  convert "$rsph/png/${field}_$k.png" -gravity north -pointsize 30 -annotate +0+8 RSPH "$RUNS/_left.png"
+  convert "$csph/png/${field}_$k.png" -gravity north -pointsize 30 -annotate +0+8 CSPH "$RUNS/_right.png"
+  convert "$RUNS/_left.png" "$RUNS/_right.png" +append "$out"
+  rm -f "$RUNS/_left.png" "$RUNS/_right.png"
+  echo "side by side: wrote $out"
+}
+
+ball_plate_media() {
+# The scene's fixed 1 ns step (the paper's) is 5x the steps of CFL 0.5 at this resolution; the
+# two agree (ball velocity and centre deflection at 25 µs within 1 %, media/README.md).
+local steps=(--set time.dt_s=null --set time.cfl=0.5)
+run "$RUNS/bp_csph" configs/ball_plate.json "${steps[@]}"
+run "$RUNS/bp_rsph" configs/ball_plate.json "${steps[@]}" --set 'contact.method="rsph"'
+local C=$RUNS/bp_csph R=$RUNS/bp_rsph
+local k5 kend tend
+k5=$(frame_index "$C" 5e-6)
+kend=$(frame_index "$C" end)
+tend=$(frame_time "$C" "$kend")
+
+# Paper Figs. 11-13: RSPH and CSPH at 5 µs and at the end, plastic strain and pressure.
+for field in plastic_strain pressure; do
+  side_by_side "$R" "$C" $field "$k5" "$MEDIA/ball_plate_${field}_5us.png"
+  side_by_side "$R" "$C" $field "$kend" "$MEDIA/ball_plate_${field}_${tend}us.png"
+done
+
+# The whole plate at the end, both runs, one scale and colour range.
+"$CSPH" compare "$R" "$C" --label RSPH --label CSPH --time "${tend}us" --field plastic_strain \
+  --panel-height 560 --out "$MEDIA/ball_plate_compare_${tend}us.png"
+
+# The final plate profiles of both runs (paper Fig. 14): each run's DIR/profile_plate.csv (r,
+# upper and lower surface z, mm), handed to csph plot as the table of a directory of its own.
+local d
+for d in "$C" "$R"; do
+  mkdir -p "${d}_profile"
+  cp "$d/profile_plate.csv" "${d}_profile/history.csv"
+done
+"$CSPH" plot "${C}_profile" "${R}_profile" --label CSPH --label RSPH -x r_mm --y z_upper_mm --y z_lower_mm \
+  --title "Ball into plate: plate profile at ${tend} µs, outer (upper) and inner (lower) surface" \
+  --ylabel "z [mm]" --legend bottom-right --out "$MEDIA/ball_plate_profile_${tend}us.png"
+
+# Ball velocity and plate-centre deflection against time, both runs (paper Fig. 10's quantities).
+"$CSPH" plot "$C" "$R" --label CSPH --label RSPH --y ball.mean_vz_mps --y probe.plate_centre.vz_mps \
+  --title "Ball into plate: mean axial velocity of the ball, axial velocity of the plate centre" \
+  --ylabel "axial velocity v_z [m/s]" --legend bottom-right \
+  --out "$MEDIA/ball_plate_velocity.png"
+"$CSPH" plot "$C" "$R" --label CSPH --label RSPH --y probe.plate_centre.uz_m \
+  --title "Ball into plate: axial displacement of the plate centre (mid-thickness, on the axis)" \
+  --ylabel "plate centre displacement u_z [m]" --legend top-right \
+  --out "$MEDIA/ball_plate_centre_deflection.png"
+
+# The animation: plastic strain, RSPH beside CSPH, every frame of the runs (one per 5 µs).
+local tmp=$RUNS/_bp_movie
+rm -rf "$tmp"
+mkdir -p "$tmp"
+local f k
+for f in "$C"/png/plastic_strain_*.png; do
+  k=${f##*_}
+  k=${k%.png}
+  [[ -f $R/png/plastic_strain_$k.png ]] || continue
+  side_by_side "$R" "$C" plastic_strain "$k" "$tmp/frame_$k.png" > /dev/null
+done
+ffmpeg -loglevel error -y -framerate 6 -pattern_type glob -i "$tmp/frame_*.png" \
+  -vf "scale=1280:-2:flags=lanczos,split[a][b];[a]palettegen=max_colors=128[p];[b][p]paletteuse" \
+  "$MEDIA/ball_plate_rsph_csph.gif"
+rm -rf "$tmp"
+echo "ffmpeg: wrote $MEDIA/ball_plate_rsph_csph.gif"
+
+# The numbers behind the figures.
+for d in "$C" "$R"; do
+  awk -F, -v name="$d" '
+    NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    { t = $col["time_s"]; v = $col["ball.mean_vz_mps"]; u = $col["probe.plate_centre.uz_m"]
+      f = $col["failed_count"]; ep = $col["max_plastic_strain"]
+      if (v > 0 && t_up == "") t_up = t * 1e6 }
+    END { printf "%s: at t = %.4g us, ball mean v_z %.2f m/s, plate centre u_z %.2f mm, max plastic strain %.3f, failed %d; ball velocity turned upward at %s us\n",
+                 name, t * 1e6, v, u * 1e3, ep, f, t_up == "" ? "(never)" : t_up }' "$d/history.csv"
+done
+}
+
+[[ $ONLY == ball_plate ]] || rod_media
+[[ $ONLY == rod ]] || ball_plate_media
 echo "figures in $MEDIA/ (see $MEDIA/README.md)"
