@@ -944,7 +944,8 @@ void plot_study(const StudyPlot& plot, const std::string& png_path) {
       fx.push_back(plot.front.wall_s[i]);
       fy.push_back(std::max(plot.front.error[i], kFloor));
     }
-    add_line(chart, plot.front.name, fx, fy, 1.0, 100.0, kTheoryColor, true);
+    // One point is no line: drawn as a marker.
+    add_line(chart, plot.front.name, fx, fy, 1.0, 100.0, kTheoryColor, true, fx.size() < 2);
     ex.add(fx, 1.0);
     ey.add(fy, 100.0);
   }

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   // --- study ---
   std::string study_scene, study_out;
   std::vector<std::string> study_vary, study_sets;
-  int study_jobs = 1;
+  int study_jobs = 0;
   bool study_quiet = false;
   auto* study = app.add_subcommand(
       "study", "Run a scene over a grid of values; DIR/study.csv (cost and check errors a run) and DIR/study.png");
@@ -82,8 +82,9 @@ int main(int argc, char** argv) {
       ->required();
   study->add_option("--set", study_sets, "Override a scene value for every run, as for run");
   study->add_option("--jobs,-j", study_jobs,
-                    "Runs at once, the cores shared among them (default 1: one run on all threads;\n"
-                    "docs/accuracy.md compares 1 and 2 on 2 cores)");
+                    "Runs at once, the cores shared among them (default: as many as cores, one thread\n"
+                    "each; measured 8x faster than one two-thread run at a time on the shared 2-core\n"
+                    "machine, docs/accuracy.md)");
   study->add_flag("--quiet,-q", study_quiet, "No progress line or report");
 
 #ifdef CSPH_HAVE_RENDER

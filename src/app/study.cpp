@@ -6,7 +6,9 @@
 //
 // Child processes give each run its own peak memory (VmHWM) and let --jobs N run N at once; a
 // run that fails (unstable, crashed, killed) is a row with its status. --jobs N runs N at once
-// with cores/N threads each (docs/accuracy.md, "Speed of a study", compares 1 and 2).
+// with cores/N threads each; the default, one single-thread run a core, finished a study 8× faster
+// than one two-thread run at a time on the shared 2-core machine (docs/accuracy.md, "Speed of a
+// study").
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -292,6 +294,8 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
   std::vector<Axis> axes;
   for (const auto& v : varies) axes.push_back(parse_vary(v, scene_path));
   if (axes.empty()) throw csph::SceneError(scene_path + ": --vary: expected at least one KEY=V1,V2,…");
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (jobs == 0) jobs = int(cores);  // the default: one single-thread run a core
   if (jobs < 1) throw csph::SceneError(scene_path + ": --jobs: expected a positive number of runs at once");
 
   // The grid, first axis slowest; every point's scene checked before anything runs.
@@ -329,7 +333,6 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
 
   const std::string exe = fs::read_symlink("/proc/self/exe", ec).string();
   if (ec) throw csph::IoError("cannot find the csph executable (/proc/self/exe): " + ec.message());
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   bool threads_given = false;
   for (const auto& s : sets) threads_given |= s.rfind("threads=", 0) == 0;
   for (const auto& a : axes) threads_given |= a.key == "threads";

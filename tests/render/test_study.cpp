@@ -36,7 +36,7 @@ std::vector<std::map<std::string, std::string>> read_rows(const fs::path& path) 
   return rows;
 }
 
-int csph(const std::string& args) {
+int run_csph(const std::string& args) {
   const std::string cmd = std::string("\"") + CSPH_EXECUTABLE + "\" " + args + " > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -52,7 +52,7 @@ TEST_CASE("csph study: a row a run, failed runs included, and the error-vs-time 
   no_display();
   const fs::path out = temp_dir("study") / "grid";
   // CFL 5 is far above the limit (2.0 already blows up within 90 steps, docs/accuracy.md).
-  REQUIRE(csph("study " + kRod + kCoarse + " --vary time.cfl=0.3,5 --vary resolution.nph=1.65 --out \"" +
+  REQUIRE(run_csph("study " + kRod + kCoarse + " --vary time.cfl=0.3,5 --vary resolution.nph=1.65 --out \"" +
                out.string() + "\" --quiet") == 0);
   const auto rows = read_rows(out / "study.csv");
   REQUIRE(rows.size() == 2);
@@ -89,9 +89,9 @@ TEST_CASE("csph study: a row a run, failed runs included, and the error-vs-time 
   CHECK(coloured > 20);  // the check points
 
   SECTION("a non-empty DIR and a bad --vary key are refused, writing nothing") {
-    CHECK(csph("study " + kRod + kCoarse + " --vary time.cfl=0.3 --out \"" + out.string() + "\" --quiet") == 4);
+    CHECK(run_csph("study " + kRod + kCoarse + " --vary time.cfl=0.3 --out \"" + out.string() + "\" --quiet") == 4);
     const fs::path bad = temp_dir("study") / "bad_key";
-    CHECK(csph("study " + kRod + " --vary resolution.hh=4e-4 --out \"" + bad.string() + "\" --quiet") == 2);
+    CHECK(run_csph("study " + kRod + " --vary resolution.hh=4e-4 --out \"" + bad.string() + "\" --quiet") == 2);
     CHECK(!fs::exists(bad));
   }
 }
