@@ -40,10 +40,11 @@ json rod_iron() {
 // "key=value" for load_scene's overrides, the value in JSON (round-trip precision).
 std::string set(const std::string& key, double value) { return key + "=" + json(value).dump(); }
 
-// The rod scene of the paper at the given smoothing length and NPH, CFL steps.
+// The rod scene of the paper at the given smoothing length and NPH, CFL steps; without the
+// scene's checks (their contact metrics would refuse RSPH, and these tests check for themselves).
 SceneDesc rods(double h, double nph, double speed, const std::string& method, double end_s) {
   return load_scene(test::config("rod_impact.json"),
-                    {set("resolution.h", h), set("resolution.nph", nph), "time.dt_s=null", "time.cfl=0.3",
+                    {"checks=[]", set("resolution.h", h), set("resolution.nph", nph), "time.dt_s=null", "time.cfl=0.3",
                      set("time.end_s", end_s), "bodies.0.velocity=[0, " + json(speed).dump() + "]",
                      "bodies.1.velocity=[0, " + json(-speed).dump() + "]", "contact.method=\"" + method + "\"",
                      "output.render.enabled=false"});
@@ -229,7 +230,7 @@ RunResult run_rods_1000(const std::string& method, const std::string& dir_name) 
 
 }  // namespace
 
-TEST_CASE("the paper's rods at ±1000 m/s, welded (RSPH), run 20 µs with every field finite",
+TEST_CASE("the paper's rods at ±1000 m/s welded (RSPH) run 20 µs with every field finite",
           "[case][stability]") {
   // configs/rod_impact.json at ±1,000 m/s (interface stress ≈ 40 GPa, elastic), h = 0.2 mm
   // (2,640 particles; the paper's 0.1 mm is 11,220) for CI, CFL 0.3. Measured: completed,
