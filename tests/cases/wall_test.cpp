@@ -170,9 +170,9 @@ TEST_CASE("rigid wall: a rod on an anvil is the mirror half of the symmetric two
   // σzz −335 MPa).
   const WallRun wall = rod_on_anvil(anvil(2e-4, 8e-9, 2.0, "none", 6.1e-6));
   auto num = [](double x) { return json(x).dump(); };
-  const auto pair = test::run(load_scene(test::config("rod_impact.json"),
-                                         {"contact.method=\"rsph\"", "resolution.h=" + num(2e-4),
-                                          "time.dt_s=" + num(8e-9), "time.end_s=" + num(6.1e-6)}),
+  const auto pair = test::run(load_scene(test::config("rod_impact_rsph.json"),
+                                         {"resolution.h=" + num(2e-4), "time.dt_s=" + num(8e-9),
+                                          "time.end_s=" + num(6.1e-6)}),
                               1);
   const double szz_pair = pair.mean(3e-6, 5e-6, &test::Sample::szz_left_mid);
   auto pair_vz_at = [&](double t) -> double {
