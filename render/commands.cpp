@@ -136,7 +136,8 @@ void add_compare(CLI::App& app) {
   exp->needs(scale);
   scale->needs(exp);
   cmd->add_option("--profile", st->profile,
-                  "Digitised shape overlaid on the simulated panels: CSV with header r_mm,z_mm")
+                  "Shape overlaid on the simulated panels: a digitised CSV with header r_mm,z_mm, or a run's\n"
+                  "DIR/profile_<body>.csv (r_mm,z_upper_mm,z_lower_mm, drawn as its outline)")
       ->check(CLI::ExistingFile)
       ->type_name("SHAPE.csv");
   cmd->add_option("--label", st->options.labels,

@@ -103,6 +103,9 @@ Measured window_mean(const HistoryTable& h, const std::string& column, double t0
 
 Measured measure(const CheckDesc& c, const HistoryTable& h, const ContactTimes& driver) {
   if (c.metric == "contact_duration_s" || c.metric == "mean_contact_force_N") {
+    // A scene's checks stay valid under --set contact.method="rsph": such a run has no
+    // contact module, and the check reports no value rather than refusing the scene.
+    if (!h.column("contact_pairs")) return missing("it needs contact.method \"csph\" (this run has no contact module)");
     const auto span = contact_span(h, driver);
     if (!span) return missing("the bodies never came into contact");
     const auto* t = h.column("time_s");

@@ -129,8 +129,6 @@ CheckDesc parse_check(const JsonNode& n, const SceneDesc& sc) {
     if (!(c.window_s[1] > c.window_s[0])) n.fail("window_s", "[t0, t1] with t1 > t0", nullptr);
   }
   if (c.metric == "first_crossing_s") c.level = n.number("level", std::nullopt, Bounds::range(-1e300, 1e300));
-  if ((c.metric == "contact_duration_s" || c.metric == "mean_contact_force_N") && sc.contact.method != "csph")
-    n.fail("metric", "a metric other than \"" + c.metric + "\" (it needs contact.method \"csph\")", nullptr);
   return c;
 }
 

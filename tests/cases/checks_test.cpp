@@ -162,13 +162,26 @@ TEST_CASE("bad checks are refused naming the key", "[case][checks]") {
              Catch::Contains("checks[0].column"));
   CHECK_THAT(refused(R"(checks=[{"name":"a","metric":"contact_duration_s","reference":0,"source":"x"}])"),
              Catch::Contains("checks[0].reference"));
-  // Contact metrics need the CSPH contact (RSPH has no contact pairs).
-  try {
-    (void)load_scene(rod_config(), {R"(contact.method="rsph")"});
-    FAIL("an rsph scene with a contact-duration check was accepted");
-  } catch (const SceneError& e) {
-    CHECK_THAT(std::string(e.what()), Catch::Contains("checks[0].metric"));
-  }
+}
+
+TEST_CASE("a contact check of a run without the CSPH contact reports no value, not a refusal",
+          "[unit][checks]") {
+  // `--set contact.method="rsph"` on a scene with contact checks must still run (the README's
+  // RSPH example): RSPH has no contact module, so its history has no contact columns.
+  const SceneDesc sc = load_scene(rod_config(), {R"(contact.method="rsph")"});
+  const std::string dir = std::string(CSPH_BINARY_DIR) + "/checks_rsph";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/history.csv") << "time_s,step,left.mean_vz_mps,right.mean_vz_mps\n0,0,10,-10\n1e-5,10,1,1\n";
+  const nlohmann::json rows = evaluate_checks(sc, dir, {});
+  bool saw_contact_metric = false;
+  for (const auto& r : rows)
+    if (r["metric"] == "contact_duration_s" || r["metric"] == "mean_contact_force_N") {
+      saw_contact_metric = true;
+      CHECK(r["value"].is_null());
+      CHECK_THAT(r["message"].get<std::string>(), Catch::Contains("contact.method"));
+    }
+  CHECK(saw_contact_metric);
 }
 
 TEST_CASE("Pareto front of cost and error", "[unit][checks]") {

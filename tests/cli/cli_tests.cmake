@@ -75,7 +75,8 @@ math(EXPR count "${count} + 2")
 set(rdir ${WORK}/restart_src)
 execute_process(COMMAND ${CSPH} run ${SRC}/configs/rod_impact.json --out ${rdir} --quiet
                         --set resolution.h=8e-4 --set time.max_steps=10 --set output.checkpoint_every_steps=5
-                        --set output.render.enabled=false RESULT_VARIABLE rc ERROR_VARIABLE err)
+                        --set output.render.enabled=false --set output.history_interval_s=1e-12
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(SEND_ERROR "restart set-up run failed (${rc}): ${err}")
 endif()
@@ -84,6 +85,17 @@ execute_process(COMMAND ${CSPH} run --restart ${rdir} --quiet --set resolution.h
 string(FIND "${err}" "resolution.h: expected time.end_s" pos)
 if(NOT rc EQUAL 2 OR pos EQUAL -1)
   message(SEND_ERROR "restart --set resolution.h: expected exit 2 naming the key, got ${rc}: ${err}")
+endif()
+# ... and a restart that continues it (10 → 20 steps), appending to its history: the header,
+# the row at t = 0 and one a step.
+execute_process(COMMAND ${CSPH} run --restart ${rdir} --quiet --set time.max_steps=20
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(STRINGS ${rdir}/history.csv rows)
+list(LENGTH rows nrows)
+file(READ ${rdir}/summary.json summary)
+string(FIND "${summary}" "\"steps\": 20" pos)
+if(NOT rc EQUAL 0 OR pos EQUAL -1 OR NOT nrows EQUAL 22)
+  message(SEND_ERROR "restart of a finished run to 20 steps failed (${rc}, ${nrows} history rows): ${err}")
 endif()
 file(MAKE_DIRECTORY ${WORK}/no_checkpoints)
 execute_process(COMMAND ${CSPH} run --restart ${WORK}/no_checkpoints --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)

@@ -144,3 +144,38 @@ TEST_CASE("a run killed with SIGKILL keeps readable files and its restart matche
   CHECK(read_all(whole / frames_whole.back().file) == read_all(killed / frames_killed.back().file));
   CHECK(read_all(whole / "history.csv") == read_all(killed / "history.csv"));
 }
+
+TEST_CASE("SIGTERM stops a run with a checkpoint, frame and summary; a second signal exits at once",
+          "[render][restart]") {
+  const fs::path base = fs::temp_directory_path() / "csph_term_restart";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  auto wait_for_checkpoint = [](const fs::path& dir) {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (count_checkpoints(dir) < 1 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  };
+  SECTION("one signal: status interrupted, exit 143, and the run continues from where it stopped") {
+    const fs::path dir = base / "once";
+    const pid_t pid = spawn(small_ball_plate_args(dir.string()));
+    wait_for_checkpoint(dir);
+    kill(pid, SIGTERM);
+    REQUIRE(wait_exit(pid) == 128 + SIGTERM);
+    const auto s = nlohmann::json::parse(read_all(dir / "summary.json"));
+    CHECK(s["status"] == "interrupted");
+    const long stopped = s["steps"];
+    CHECK(stopped < 200);
+    require_every_file_readable(dir);
+    REQUIRE(wait_exit(spawn({CSPH_EXECUTABLE, "run", "--restart", dir.string(), "--quiet"})) == 0);
+    CHECK(nlohmann::json::parse(read_all(dir / "summary.json"))["steps"] == 200);
+  }
+  SECTION("two signals: exit at once, no file half-written") {
+    const fs::path dir = base / "twice";
+    const pid_t pid = spawn(small_ball_plate_args(dir.string()));
+    wait_for_checkpoint(dir);
+    kill(pid, SIGTERM);
+    kill(pid, SIGTERM);
+    REQUIRE(wait_exit(pid) == 128 + SIGTERM);
+    require_every_file_readable(dir);
+  }
+}

@@ -103,6 +103,15 @@ TEST_CASE("compare draws runs, a photograph and a profile side by side", "[rende
   const auto profile = read_profile_csv((work / "shape.csv").string());
   REQUIRE(profile.size() == 3);
   CHECK(profile[2][0] == Approx(2.5e-3));
+  // A run's own DIR/profile_<body>.csv: the closed outline, upper surface out, lower back.
+  std::ofstream(work / "run_profile.csv") << "r_mm,z_upper_mm,z_lower_mm\n0,-1,-2\n1,-0.5,-1.5\n";
+  const auto outline = read_profile_csv((work / "run_profile.csv").string());
+  REQUIRE(outline.size() == 4);
+  CHECK(outline[1][1] == Approx(-0.5e-3));
+  CHECK(outline[2][1] == Approx(-1.5e-3));
+  CHECK(outline[3][0] == Approx(0.0));
+  std::ofstream(work / "bad_profile.csv") << "r_mm,z_upper_mm,z_lower_mm\n0,-1\n";
+  CHECK_THROWS_WITH(read_profile_csv((work / "bad_profile.csv").string()), Catch::Contains("expected 3 numbers"));
 
   o.field = "nope";
   CHECK_THROWS_WITH(compare_runs(o), Catch::Contains("no field"));
