@@ -176,6 +176,11 @@ void write_profiles(const Simulation& sim, const fs::path& dir) {
   }
 }
 
+// Kinetic plus internal energy of particle i, J.
+double particle_energy(const ParticleSet& ps, std::size_t i) {
+  return ps.m[i] * (0.5 * ps.v[i].squaredNorm() + ps.e[i]);
+}
+
 constexpr int kCheckpointsKept = 2;
 
 std::vector<fs::path> checkpoint_files(const fs::path& dir) {
@@ -293,6 +298,9 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   // replaces the initial state.
   std::vector<int> probes;
   for (const auto& p : scene.probes) probes.push_back(sim.probe_particle(p));
+  // Each particle's energy at t = 0, to name the one that went wrong should the run blow up.
+  std::vector<double> energy0(sim.particles().size());
+  for (std::size_t i = 0; i < energy0.size(); ++i) energy0[i] = particle_energy(sim.particles(), i);
   const long resume_step = opt.restart ? long(opt.restart->get_value<std::int64_t>("sim.step")) : -1;
   History history((dir / "history.csv").string(), sim, probes, resume_step);
 
@@ -413,17 +421,23 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     if (energy_blowup) {
       res.status = "unstable";
       res.exit_code = 3;
+      // The particle that went wrong: the one that gained the most energy since t = 0.
       const auto& ps = sim.particles();
-      int fastest = 0;
-      for (std::size_t i = 0; i < ps.size(); ++i)
-        if (ps.v[i].squaredNorm() > ps.v[fastest].squaredNorm()) fastest = int(i);
-      char msg[512];
+      int worst = 0;
+      double gain = -1e300;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        const double g = particle_energy(ps, i) - energy0[i];
+        if (g > gain) gain = g, worst = int(i);
+      }
+      char msg[640];
       std::snprintf(msg, sizeof msg,
                     "run went unstable at step %ld, t = %.6g s: total energy changed by %.0f %% of the "
-                    "initial; fastest particle %d (body \"%s\", %.3g m/s). The step was %.3g s, limited by %s; "
-                    "try a smaller time.cfl or time.dt_s.",
-                    sim.step(), sim.time(), 100.0 * *energy_blowup, fastest,
-                    scene.bodies[ps.body[fastest]].name.c_str(), ps.v[fastest].norm(), lim.dt, lim.reason.c_str());
+                    "initial; particle %d (body \"%s\", at r/x = %.6g m, z/y = %.6g m) gained the most, "
+                    "%.3g J, moving at %.3g m/s. The step was %.3g s, limited by %s; try a smaller time.cfl "
+                    "or time.dt_s.",
+                    sim.step(), sim.time(), 100.0 * *energy_blowup, worst,
+                    scene.bodies[ps.body[worst]].name.c_str(), ps.x[worst][0], ps.x[worst][1], gain,
+                    ps.v[worst].norm(), lim.dt, lim.reason.c_str());
       res.message = msg;
       break;
     }
