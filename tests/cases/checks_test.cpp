@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "csv_support.h"
 #include "run/checks.h"
 #include "run/driver.h"
 #include "scene/json_reader.h"
@@ -22,18 +23,9 @@ std::string rod_config() { return std::string(CSPH_SOURCE_DIR) + "/configs/rod_i
 
 // history.csv as columns by name (read independently of checks.cpp).
 std::map<std::string, std::vector<double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
   std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream rs(line);
-    std::size_t k = 0;
-    for (std::string c; std::getline(rs, c, ',');) cols[names.at(k++)].push_back(std::stod(c));
-  }
+  for (const auto& row : test::read_csv_rows(path))
+    for (const auto& [name, cell] : row) cols[name].push_back(std::stod(cell));
   return cols;
 }
 

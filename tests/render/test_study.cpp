@@ -11,30 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../csv_support.h"
 #include "render_test_support.h"
 
 using namespace csph::render::test;
 
 namespace {
-
-// Rows of a CSV without quoted cells, by column name.
-std::vector<std::map<std::string, std::string>> read_rows(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::stringstream rs(line);
-    std::size_t k = 0;
-    for (std::string c; k < names.size() && std::getline(rs, c, ',');) row[names[k++]] = c;
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 int run_csph(const std::string& args) {
   const std::string cmd = std::string("\"") + CSPH_EXECUTABLE + "\" " + args + " > /dev/null 2>&1";
@@ -54,7 +36,7 @@ TEST_CASE("csph study: a row a run, failed runs included, and the error-vs-time 
   // CFL 5 is far above the limit (2.0 already blows up within 90 steps, docs/accuracy.md).
   REQUIRE(run_csph("study " + kRod + kCoarse + " --vary time.cfl=0.3,5 --vary resolution.nph=1.65 --out \"" +
                out.string() + "\" --quiet") == 0);
-  const auto rows = read_rows(out / "study.csv");
+  const auto rows = csph::test::read_csv_rows((out / "study.csv").string());
   REQUIRE(rows.size() == 2);
   CHECK(rows[0].at("time.cfl") == "0.3");
   CHECK(rows[1].at("time.cfl") == "5");
