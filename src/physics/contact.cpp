@@ -1,4 +1,4 @@
-// CSPH penalty contact (see contact.h; method.md §4).
+// CSPH penalty contact (see contact.h; method.md §4; docs/stability.md).
 #include "physics/contact.h"
 
 #include <algorithm>
@@ -17,16 +17,51 @@ namespace {
 struct PairResult {
   Vec2 f;          // force on `low`, N
   double p = 0.0;  // penetration, m (> 0: acting)
-  double stored = 0.0, power = 0.0;
+  double power = 0.0;    // the rate term's dissipation, W
+  double k = 0.0, c = 0.0;  // the pair's spring (N/m) and dashpot (N s/m)
   bool active = false;
 };
+
+// Eqs. 22–23: the pair's normal, from a's and b's outward normals and r_ab = x_b − x_a. Within
+// the critical angle the one of n_a, −n_b and their average that sees the pair farthest apart.
+Vec2 pair_normal(const Vec2& na, const Vec2& nb, const Vec2& rab, double cos_c) {
+  Vec2 avg = na - nb;
+  const double an = avg.norm();
+  avg = an > 0.0 ? Vec2(avg / an) : na;
+  if (-na.dot(nb) > cos_c) {  // θ < θc
+    Vec2 nav = na;
+    double best = rab.dot(na);
+    if (rab.dot(-nb) > best) { best = rab.dot(-nb); nav = -nb; }
+    if (rab.dot(avg) > best) nav = avg;
+    return nav;
+  }
+  return avg;
+}
 
 }  // namespace
 
 Contact::Contact(const SceneDesc& scene, const std::vector<BodyModel>& models)
     : geometry_(scene.geometry), h_(scene.h), gauss_cutoff_(scene.kernel_cutoff), opt_(scene.contact) {
+  signed_ = opt_.formulation == "signed_gap";
   for (const auto& m : models) E_.push_back(m.E);
   body_force_z_.assign(models.size(), 0.0);
+}
+
+double Contact::reach(const ParticleSet& ps) const {
+  // The colour kernel's support (signed gap; also the overlap measure's reach), and Eq. 21's
+  // reach for the largest particles, sqrt((d/2)² + d²) = 1.118 d (paper).
+  double dmax = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) dmax = std::max(dmax, ps.spacing[i]);
+  return std::max(2.0 * h_, std::sqrt(1.25) * dmax) * (1.0 + 1e-9);
+}
+
+void Contact::set_candidates(const ParticleSet& ps, const CellList& cells, const std::vector<Vec2>& x,
+                             double skin) {
+  const std::vector<unsigned char> all(x.size(), 1);
+  cells.cross_body_neighbors(x, ps.body, all, reach(ps) + skin, cand_);
+  near_.clear();
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (cand_.offset[i + 1] > cand_.offset[i]) near_.push_back(int(i));
 }
 
 void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
@@ -35,7 +70,8 @@ void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
   const CubicSpline2D w{h_};
   const double w0 = w.value(0.0);
   boundary_.assign(n, 0);
-  colour_.assign(n, 0.0);
+  // Not evaluated ("near" search, farther than the reach from every other body): −1.
+  colour_.assign(n, opt_.boundary_search == "all" ? 0.0 : -1.0);
   normal_.assign(n, Vec2(0, 0));
   const bool spacing_volume = opt_.colour_volume == "spacing_squared";
   auto area = [&](int j) {
@@ -44,14 +80,17 @@ void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
     const double vol = ps.m[j] / ps.rho[j];
     return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 1e-3 * ps.spacing[j])) : vol;
   };
+  const bool all = opt_.boundary_search == "all";
+  const int count = all ? n : int(near_.size());
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
+  for (int k = 0; k < count; ++k) {
+    const int i = all ? k : near_[k];
     const Vec2 xi = ps.x[i];
     double s = 0.0;
     Vec2 grad(0, 0);
     bool self_seen = false;
-    for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const int j = nl.index[k];
+    for (int q = nl.offset[i]; q < nl.offset[i + 1]; ++q) {
+      const int j = nl.index[q];
       const double Vj = area(j);
       if (j == i) self_seen = true;
       const Vec2 d = xi - ps.x[j];
@@ -79,23 +118,129 @@ void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
   }
 }
 
-void Contact::compute(ParticleSet& ps, const CellList& cells, const NeighborList& same_body) {
-  const int n = int(ps.size());
+namespace {
+
+// The colour of a half-plane seen from a point at height u·h above its edge (u < 0: inside),
+// c(u) = ∫∫_{z' < 0} W(|x − x'|) dA for the 2D cubic B-spline: the continuum limit of the lattice
+// sum over a flat face whose surface lies half a spacing beyond its particles' centres. Tabled
+// once over u ∈ [−2, 2] (c = 1 below, 0 above), decreasing.
+struct HalfPlaneColour {
+  static constexpr int kN = 801;
+  std::vector<double> c;  // c[k] at u = −2 + 4k/(kN − 1)
+  HalfPlaneColour() : c(kN) {
+    const CubicSpline2D w{1.0};
+    // L(z) = ∫ W(√(x² + z²)) dx, Simpson over x ∈ [−2, 2]; then c(u) = ∫_{−2}^{−u} L(z) dz.
+    auto line = [&](double z) {
+      const int m = 400;
+      double sum = 0.0;
+      for (int k = 0; k <= m; ++k) {
+        const double x = -2.0 + 4.0 * k / m;
+        const double f = w.value(std::sqrt(x * x + z * z));
+        sum += f * (k == 0 || k == m ? 1.0 : (k % 2 ? 4.0 : 2.0));
+      }
+      return sum * (4.0 / m) / 3.0;
+    };
+    std::vector<double> L(kN);
+    for (int k = 0; k < kN; ++k) L[k] = line(-2.0 + 4.0 * k / (kN - 1));
+    // c at u_k = ∫ over z from −2 to −u_k = ∫ over z from −2 to u_{kN−1−k}: cumulative trapezoid.
+    std::vector<double> cum(kN, 0.0);
+    const double dz = 4.0 / (kN - 1);
+    for (int k = 1; k < kN; ++k) cum[k] = cum[k - 1] + 0.5 * dz * (L[k - 1] + L[k]);
+    for (int k = 0; k < kN; ++k) c[k] = cum[kN - 1 - k] / cum[kN - 1];
+  }
+  // u with c(u) = colour (c is decreasing in u), by bisection on the table.
+  double height(double colour) const {
+    if (colour >= c.front()) return -2.0;
+    if (colour <= c.back()) return 2.0;
+    int lo = 0, hi = kN - 1;
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      (c[mid] > colour ? lo : hi) = mid;
+    }
+    const double t = (c[lo] - colour) / (c[lo] - c[hi]);
+    return -2.0 + 4.0 * (lo + t) / (kN - 1);
+  }
+};
+
+const HalfPlaneColour& half_plane_colour() {
+  static const HalfPlaneColour table;
+  return table;
+}
+
+}  // namespace
+
+void Contact::measure_overlap(const ParticleSet& ps) {
+  // The other body's colour at x_i, c_B = Σ_{j ∈ B} W_ij A_j (A_j = m/ρ, per radian·r in
+  // axisymmetry, with the axis mirror images), read as a height above B's surface on the flat
+  // face's curve c(u) (contact.h). No boundary flag or normal enters: a shocked, disordered face
+  // reads as well as a lattice one.
+  const int m = int(near_.size());
   const bool axi = geometry_ == Geometry::axisymmetric;
-  find_boundaries(ps, same_body);
+  const CubicSpline2D w{h_};
+  const HalfPlaneColour& table = half_plane_colour();
+  auto area = [&](int j) {
+    const double vol = ps.m[j] / ps.rho[j];
+    return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 1e-3 * ps.spacing[j])) : vol;
+  };
+  double best_m = 0.0, best_sp = 0.0;
+  int best_i = -1;
+#pragma omp parallel
+  {
+    double lm = 0.0, lsp = 0.0;
+    int li = -1;
+#pragma omp for schedule(static)
+    for (int k = 0; k < m; ++k) {
+      const int i = near_[k];
+      const Vec2 xi = ps.x[i];
+      double deepest = 0.0, deepest_sp = 0.0;
+      // The candidates are sorted by index and a body's particles are contiguous: one body's
+      // sum at a time.
+      int q = cand_.offset[i];
+      const int qend = cand_.offset[i + 1];
+      while (q < qend) {
+        const int b = ps.body[cand_.index[q]];
+        double c = 0.0, dsum = 0.0, wsum = 0.0;
+        for (; q < qend && ps.body[cand_.index[q]] == b; ++q) {
+          const int j = cand_.index[q];
+          const double Aj = area(j);
+          const Vec2 d = xi - ps.x[j];
+          double wj = w.value(d.norm());
+          if (axi) wj += w.value(Vec2(xi[0] + ps.x[j][0], d[1]).norm());
+          c += wj * Aj;
+          dsum += wj * Aj * ps.spacing[j];
+          wsum += wj * Aj;
+        }
+        if (!(wsum > 0.0)) continue;
+        const double s = table.height(c) * h_;  // i's centre above B's surface
+        const double o = 0.5 * ps.spacing[i] - s;  // i's surface past B's
+        if (o > deepest) {
+          deepest = o;
+          deepest_sp = o / (0.5 * (ps.spacing[i] + dsum / wsum));
+        }
+      }
+      overlap_[i] = deepest;
+      if (deepest > lm) { lm = deepest; li = i; }
+      lsp = std::max(lsp, deepest_sp);
+    }
+#pragma omp critical
+    {
+      if (lm > best_m || (lm == best_m && li >= 0 && (best_i < 0 || li < best_i))) { best_m = lm; best_i = li; }
+      best_sp = std::max(best_sp, lsp);
+    }
+  }
+  max_overlap_m_ = best_m;
+  max_overlap_sp_ = best_sp;
+  max_overlap_particle_ = best_i;
+}
 
-  double dmax = 0.0;
-  for (int i = 0; i < n; ++i)
-    if (boundary_[i]) dmax = std::max(dmax, ps.spacing[i]);
-  // Eq. 21's reach for the largest particles: sqrt((d/2)² + d²) = 1.118 d.
-  const double reach = std::sqrt(0.25 + 1.0) * dmax * (1.0 + 1e-9);
-  cells.cross_body_neighbors(ps.x, ps.body, boundary_, reach, cross_);
-
+void Contact::paper_forces(const ParticleSet& ps) {
+  const bool axi = geometry_ == Geometry::axisymmetric;
   const double cos_c = std::cos(opt_.critical_angle_deg * M_PI / 180.0);
   const GaussianRing ring{h_, gauss_cutoff_};
   const CubicSpline2D spline{h_};
   const double scale = opt_.penalty_scale;
   const bool use_stiffness = opt_.stiffness_coefficient == "youngs";
+  const bool p_wave = opt_.stiffness_coefficient == "p_wave";
   const bool approach_only = opt_.damping == "approach_only";
 
   auto pair = [&](int a, int b) {  // a < b
@@ -106,27 +251,16 @@ void Contact::compute(ParticleSet& ps, const CellList& cells, const NeighborList
     const double lim = std::max(0.5 * da, 0.5 * db);
     const double crit2 = lim * lim + 0.25 * (da + db) * (da + db);
     if (dist2 > crit2) return r;  // Eq. 21
-    const Vec2 na = normal_[a], nb = normal_[b];
-    // Eq. 22: θ = angle(−n_a, n_b); Eq. 23: the average normal.
-    Vec2 nav;
-    Vec2 avg = na - nb;
-    const double an = avg.norm();
-    avg = an > 0.0 ? Vec2(avg / an) : na;
-    if (-na.dot(nb) > cos_c) {  // θ < θc
-      nav = na;
-      double best = rab.dot(na);
-      if (rab.dot(-nb) > best) { best = rab.dot(-nb); nav = -nb; }
-      if (rab.dot(avg) > best) { nav = avg; }
-    } else {
-      nav = avg;
-    }
+    const Vec2 nav = pair_normal(normal_[a], normal_[b], rab, cos_c);
     const double p = 0.5 * (da + db) - std::abs(rab.dot(nav));  // Eq. 24
     if (!(p > 0.0)) return r;
     const double pdot = (ps.v[a] - ps.v[b]).dot(nav);          // Eq. 25
     const double za = ps.rho[a] * ps.cs[a], zb = ps.rho[b] * ps.cs[b];
     const double zstar = za * zb / (za + zb);
     const double ea = E_[ps.body[a]], eb = E_[ps.body[b]];
-    const double estar = use_stiffness ? ea * eb / (ea + eb) : 0.0;
+    const double estar = use_stiffness ? ea * eb / (ea + eb)
+                         : p_wave      ? za * ps.cs[a] * zb * ps.cs[b] / (za * ps.cs[a] + zb * ps.cs[b])
+                                       : 0.0;
     const double d0 = 0.5 * (da + db);
     double wk, aw;  // kernel value and the symmetrised A_i V_j
     const double va = ps.m[a] / ps.rho[a], vb = ps.m[b] / ps.rho[b];
@@ -149,44 +283,177 @@ void Contact::compute(ParticleSet& ps, const CellList& cells, const NeighborList
     r.f = -fmag * nav;
     r.p = p;
     r.active = true;
-    r.stored = 0.5 * estar / d0 * coef * p * p;
     r.power = damp * pdot * coef;
+    r.k = estar / d0 * coef;
+    r.c = zstar * coef;
     return r;
   };
 
-  force_.assign(n, Vec2(0, 0));
-  penetration_.assign(n, 0.0);
+  const int m = int(near_.size());
   int pairs = 0;
-  double stored = 0.0, power = 0.0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs, stored, power)
-  for (int i = 0; i < n; ++i) {
+  double power = 0.0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs, power)
+  for (int q = 0; q < m; ++q) {
+    const int i = near_[q];
     if (!boundary_[i]) continue;
     Vec2 f(0, 0);
-    double pmax = 0.0;
-    for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k) {
-      const int j = cross_.index[k];
+    double pmax = 0.0, k = 0.0, c = 0.0;
+    for (int s = cand_.offset[i]; s < cand_.offset[i + 1]; ++s) {
+      const int j = cand_.index[s];
+      if (!boundary_[j]) continue;
       const bool low = i < j;
       const PairResult r = low ? pair(i, j) : pair(j, i);
       if (!r.active) continue;
       f += low ? r.f : Vec2(-r.f);
       pmax = std::max(pmax, r.p);
+      k += r.k;
+      c += r.c;
       if (low) {
         ++pairs;
-        stored += r.stored;
         power += r.power;
       }
     }
     force_[i] = f;
     penetration_[i] = pmax;
+    stiff_[i] = k;
+    dashpot_[i] = c;
   }
   active_pairs_ = pairs;
-  stored_energy_ = stored;
   damping_power_ = power;
+}
+
+void Contact::signed_gap_forces(const ParticleSet& ps) {
+  const double cos_c = std::cos(opt_.critical_angle_deg * M_PI / 180.0);
+  const CubicSpline2D spline{h_};
+  const double scale = opt_.penalty_scale;
+  const bool approach_only = opt_.damping == "approach_only";
+  const bool p_wave = opt_.stiffness_coefficient == "p_wave";
+  const bool youngs = opt_.stiffness_coefficient == "youngs";
+
+  // The pair's geometry and contact stress, computed in (low, high) order (bit-identical from
+  // both sides). σ ≤ 0 (separating faster than the spring pushes): no force, no weight.
+  struct Geo {
+    Vec2 n;
+    double p = 0.0, pdot = 0.0, w = 0.0, sigma = 0.0, damp = 0.0, kmod = 0.0, zstar = 0.0, d0 = 0.0;
+    bool active = false;
+  };
+  auto geo = [&](int a, int b) {
+    Geo g;
+    const Vec2 rab = ps.x[b] - ps.x[a];
+    const double dist2 = rab.squaredNorm();
+    const double da = ps.spacing[a], db = ps.spacing[b];
+    const double lim = std::max(0.5 * da, 0.5 * db);
+    if (dist2 > lim * lim + 0.25 * (da + db) * (da + db)) return g;  // Eq. 21, as the paper
+    g.n = pair_normal(normal_[a], normal_[b], rab, cos_c);
+    g.d0 = 0.5 * (da + db);
+    g.p = g.d0 - rab.dot(g.n);  // signed: grows on past the centres' crossing
+    if (!(g.p > 0.0)) return g;
+    g.pdot = (ps.v[a] - ps.v[b]).dot(g.n);
+    const double za = ps.rho[a] * ps.cs[a], zb = ps.rho[b] * ps.cs[b];
+    g.zstar = za * zb / (za + zb);
+    double ka = 0.0, kb = 0.0;
+    if (p_wave) {  // ρ c² of the current state (c: the longitudinal speed, bulk and shear)
+      ka = za * ps.cs[a];
+      kb = zb * ps.cs[b];
+    } else if (youngs) {
+      ka = E_[ps.body[a]];
+      kb = E_[ps.body[b]];
+    }
+    // The harmonic mean of the two moduli (twice the paper's series E*): a flat face pressed
+    // by p carries K p/d0, the stress of one spacing of the material strained by p/d0.
+    g.kmod = ka > 0.0 && kb > 0.0 ? 2.0 * ka * kb / (ka + kb) : 0.0;
+    g.damp = g.zstar * g.pdot;
+    if (approach_only && g.damp < 0.0) g.damp = 0.0;
+    g.sigma = scale * (g.damp + g.kmod * g.p / g.d0);
+    if (!(g.sigma > 0.0)) return g;
+    g.w = spline.value(std::sqrt(dist2));
+    g.active = g.w > 0.0;
+    return g;
+  };
+
+  const int m = int(near_.size());
+  // Pass 1: each acting pair's geometry (cached per candidate slot) and S_i = Σ w.
+  std::vector<Geo> cache(cand_.index.size());
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int q = 0; q < m; ++q) {
+    const int i = near_[q];
+    double s = 0.0;
+    if (boundary_[i])
+      for (int t = cand_.offset[i]; t < cand_.offset[i + 1]; ++t) {
+        const int j = cand_.index[t];
+        if (!boundary_[j]) continue;
+        cache[t] = i < j ? geo(i, j) : geo(j, i);
+        if (cache[t].active) s += cache[t].w;
+      }
+    wsum_[i] = s;
+  }
+  // Pass 2: F_ij = σ_ij ½(A_i w/S_i + A_j w/S_j) n on the low particle (opposite on the high).
+  int pairs = 0;
+  double power = 0.0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs, power)
+  for (int q = 0; q < m; ++q) {
+    const int i = near_[q];
+    if (!boundary_[i] || !(wsum_[i] > 0.0)) continue;
+    Vec2 f(0, 0);
+    double pmax = 0.0, k = 0.0, c = 0.0;
+    for (int t = cand_.offset[i]; t < cand_.offset[i + 1]; ++t) {
+      const Geo& g = cache[t];
+      if (!g.active) continue;
+      const int j = cand_.index[t];
+      const int a = std::min(i, j), b = std::max(i, j);
+      const double Aa = ps.m[a] / (ps.rho[a] * ps.spacing[a]), Ab = ps.m[b] / (ps.rho[b] * ps.spacing[b]);
+      const double share = 0.5 * g.w * (Aa / wsum_[a] + Ab / wsum_[b]);  // m²
+      const Vec2 fa = -(g.sigma * share) * g.n;  // on a
+      f += i == a ? fa : Vec2(-fa);
+      pmax = std::max(pmax, g.p);
+      k += scale * g.kmod / g.d0 * share;
+      c += scale * g.zstar * share;
+      if (i == a) {
+        ++pairs;
+        power += scale * g.damp * g.pdot * share;
+      }
+    }
+    force_[i] = f;
+    penetration_[i] = pmax;
+    stiff_[i] = k;
+    dashpot_[i] = c;
+  }
+  active_pairs_ = pairs;
+  damping_power_ = power;
+}
+
+void Contact::compute(ParticleSet& ps, const NeighborList& same_body) {
+  const int n = int(ps.size());
+  find_boundaries(ps, same_body);
+  force_.assign(n, Vec2(0, 0));
+  penetration_.assign(n, 0.0);
+  overlap_.assign(n, 0.0);
+  stiff_.assign(n, 0.0);
+  dashpot_.assign(n, 0.0);
+  wsum_.assign(n, 0.0);
+  measure_overlap(ps);
+  if (signed_) signed_gap_forces(ps);
+  else paper_forces(ps);
+
   std::fill(body_force_z_.begin(), body_force_z_.end(), 0.0);
-  for (int i = 0; i < n; ++i) {
+  stable_dt_ = std::numeric_limits<double>::infinity();
+  stable_dt_particle_ = -1;
+  for (const int i : near_) {
     if (!boundary_[i]) continue;
     body_force_z_[ps.body[i]] += force_[i][1];
     ps.dv[i] += force_[i] / ps.m[i];
+    if (stiff_[i] > 0.0 || dashpot_[i] > 0.0) {
+      const double w = std::sqrt(2.0 * stiff_[i] / ps.m[i]);
+      const double dt = w > 0.0 ? [&] {
+        const double z = dashpot_[i] / (ps.m[i] * w);
+        return 2.0 * (std::sqrt(1.0 + z * z) - z) / w;
+      }()
+                                : ps.m[i] / dashpot_[i];
+      if (dt < stable_dt_) {
+        stable_dt_ = dt;
+        stable_dt_particle_ = i;
+      }
+    }
   }
 }
 

@@ -1,20 +1,42 @@
 // CSPH contact: Seo, Min & Lee (2008) penalty contact between deformable SPH bodies
-// (paper §2.3–2.4, Eqs. 16–25; rebuilt in method.md §4).
+// (paper §2.3–2.4, Eqs. 16–25; rebuilt in method.md §4), and the signed-gap formulation that
+// holds at penetration speeds (docs/stability.md, "contact at penetration speeds").
 //
 // Bodies see each other only through this force: the kernel sums of the continuum run within a
 // body. Each evaluation:
 //  1. boundary particles: colour sum s_i = Σ_j W_ij V_j (2D cubic B-spline in (r, z), same-body
-//     neighbours, plus mirror particles at (−r_j, z_j) in axisymmetry) below `boundary_threshold`;
+//     neighbours, plus mirror particles at (−r_j, z_j) in axisymmetry) below `boundary_threshold`
+//     — for the particles within reach of another body only (`boundary_search` "near"), or for
+//     every particle ("all", the paper);
 //  2. outward normals n_i = −∇c/|∇c| from the same sums (Eqs. 18, 20);
-//  3. candidate pairs of boundary particles of different bodies within
-//     sqrt(max(d_i/2, d_j/2)² + ((d_i + d_j)/2)²) (Eq. 21);
-//  4. the average normal n_av (Eqs. 22–23), penetration p = R_i + R_j − |r_ij·n_av| and its
-//     rate ṗ = (U_i − U_j)·n_av (Eqs. 24–25);
-//  5. the penalty force (Eq. 16) F_i = −[Z* ṗ + E* p/d0] n_av W_c A_i V_j with the interface
-//     impedance Z* = ρ_iC_iρ_jC_j/(ρ_iC_i + ρ_jC_j), E* = E_iE_j/(E_i + E_j), A_i = 2π r_i h
-//     (a length h in plane strain), applied as F_j = −F_i so momentum is conserved to round-off.
+//  3. pairs of boundary particles of different bodies from the candidate list (every pair of
+//     particles of different bodies within the contact's reach plus the neighbour list's skin,
+//     rebuilt with the neighbour list);
+//  4. the average normal n_av (Eqs. 22–23) and the pair's penetration and its rate
+//     ṗ = (U_i − U_j)·n_av (Eq. 25);
+//  5. the force, by `contact.formulation`:
+//     "paper": p = R_i + R_j − |r_ij·n_av| (Eq. 24) within Eq. 21's reach, and Eq. 16,
+//       F_i = −[Z* ṗ + E* p/d0] n_av W_c A_i V_j with Z* = ρ_iC_iρ_jC_j/(ρ_iC_i + ρ_jC_j),
+//       E* = E_iE_j/(E_i + E_j), A_i = 2π r_i h (a length h in plane strain);
+//     "signed_gap": p = R_i + R_j − r_ij·n_av, which keeps growing once the centres have
+//       crossed (the paper's |·| folds over: p falls back to 0 at one spacing of overlap), within
+//       the colour kernel's support 2h; the pair's contact stress σ_ij = Z* ṗ + K* p/d0 acts on
+//       the particles' faces, A_i = V_i/d_i, shared among a particle's acting pairs by the weights
+//       w_ij = W(|r_ij|) / Σ_k W(|r_ik|): F_ij = σ_ij ½(A_i w_ij/S_i + A_j w_ij/S_j) n_av. A flat
+//       face pressed by p then carries exactly σ = Z* ṗ + K* p/d0 whatever the kernel or h.
+//  Both apply F_j = −F_i (momentum to round-off), scaled by `penalty_scale`, never attractive.
+//
+// Also per evaluation: the overlap (run health, independent of the formulation): for every
+// particle i within reach of another body B, how far its surface is past B's. B's colour at x_i,
+// c_B = Σ_{j∈B} W_ij A_j (the colour sum above, over B's particles), is read as a height s of x_i
+// above B's surface on the curve of a flat face, c(s) = ∫∫ W over a half-plane (the lattice sum's
+// continuum limit), and δ_i = max(0, d_i/2 − s). A flat face reads exactly what it is to the
+// lattice sum's error; a convex face reads less (its colour at a given depth is lower), depths
+// beyond 2h read 2h + d_i/2. No boundary flag or normal enters, so a shocked, disordered face
+// reads as well as a lattice one. And the stiffness the time step must respect (stable_dt).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "core/particles.h"
@@ -27,42 +49,72 @@ struct BodyModel;
 
 class Contact {
  public:
+
   Contact(const SceneDesc& scene, const std::vector<BodyModel>& models);
+
+  // Largest centre distance at which a pair can act, m (≤ this plus the skin: the candidates).
+  double reach(const ParticleSet& ps) const;
+  // The candidate pairs, rebuilt with the neighbour list: every pair of particles of different
+  // bodies within reach(ps) + skin at the positions of the build.
+  void set_candidates(const ParticleSet& ps, const CellList& cells, const std::vector<Vec2>& x, double skin);
 
   // Finds boundaries, normals and contact pairs at the current state and adds the contact
   // accelerations to ps.dv. `same_body` is the continuum's (same-body) neighbour list.
-  void compute(ParticleSet& ps, const CellList& cells, const NeighborList& same_body);
+  void compute(ParticleSet& ps, const NeighborList& same_body);
 
   // Per-particle results of the last evaluation.
   const std::vector<unsigned char>& boundary() const { return boundary_; }
   const std::vector<double>& colour() const { return colour_; }
   const std::vector<Vec2>& normal() const { return normal_; }
   const std::vector<Vec2>& force() const { return force_; }
-  const std::vector<double>& penetration() const { return penetration_; }
+  std::vector<Vec2>& force() { return force_; }  // restored from a checkpoint
+  const std::vector<double>& penetration() const { return penetration_; }  // the formulation's p
+  const std::vector<double>& overlap() const { return overlap_; }          // δ_i above, m
+  const std::vector<int>& near() const { return near_; }  // particles within reach of another body
 
   int active_pairs() const { return active_pairs_; }
   // Axial (z/y) force that the other bodies exert on body b, N (per unit depth in plane strain).
   double axial_force_on(int b) const;
-  double stored_energy() const { return stored_energy_; }
-  double damping_power() const { return damping_power_; }  // W, ≥ 0
+  double damping_power() const { return damping_power_; }  // W, ≥ 0: the rate term's Σ Z* ṗ² share
+  // Deepest overlap of the last evaluation: metres, and in spacings ((d_i + d_j)/2).
+  double max_overlap_m() const { return max_overlap_m_; }
+  double max_overlap_spacings() const { return max_overlap_sp_; }
+  int max_overlap_particle() const { return max_overlap_particle_; }
+  // Stability limit of the penalty (before the CFL factor), s: per acting particle the spring
+  // k and dashpot c of its pairs, ω² = 2k/m, ζ = c/(m ω), dt = 2(√(1+ζ²) − ζ)/ω (the leapfrog's
+  // bound for a damped oscillator; 2k/m for two particles of equal mass). ∞ without a pair.
+  double stable_dt() const { return stable_dt_; }
+  int stable_dt_particle() const { return stable_dt_particle_; }
+  void restore_stable_dt(double dt, int particle) { stable_dt_ = dt; stable_dt_particle_ = particle; }
 
  private:
   void find_boundaries(const ParticleSet& ps, const NeighborList& nl);
+  void measure_overlap(const ParticleSet& ps);
+  void paper_forces(const ParticleSet& ps);
+  void signed_gap_forces(const ParticleSet& ps);
 
   Geometry geometry_;
   double h_;
   double gauss_cutoff_;
   ContactDesc opt_;
+  bool signed_ = false;
   std::vector<double> E_;    // per body: Young's modulus
 
+  NeighborList cand_;        // cross-body candidates (all particles), from set_candidates
+  std::vector<int> near_;    // particles with a candidate
   std::vector<unsigned char> boundary_;
   std::vector<double> colour_;
   std::vector<Vec2> normal_, force_;
-  std::vector<double> penetration_;
+  std::vector<double> penetration_, overlap_;
+  std::vector<double> stiff_, dashpot_;  // per particle: Σ k, Σ c of its acting pairs
+  std::vector<double> wsum_;             // signed_gap: S_i
   std::vector<double> body_force_z_;
-  NeighborList cross_;
   int active_pairs_ = 0;
-  double stored_energy_ = 0.0, damping_power_ = 0.0;
+  double damping_power_ = 0.0;
+  double max_overlap_m_ = 0.0, max_overlap_sp_ = 0.0;
+  int max_overlap_particle_ = -1;
+  double stable_dt_ = std::numeric_limits<double>::infinity();
+  int stable_dt_particle_ = -1;
 };
 
 }  // namespace csph

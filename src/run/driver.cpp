@@ -73,7 +73,7 @@ class History {
     for (const auto& p : sim.scene().probes)
       h << ",probe." << p.name << ".vz_mps,probe." << p.name << ".vr_mps,probe." << p.name
         << ".stress_zz_Pa,probe." << p.name << ".pressure_Pa,probe." << p.name << ".uz_m";
-    if (sim.contact()) h << ",contact_force_N,contact_pairs";
+    if (sim.contact()) h << ",contact_force_N,contact_pairs,overlap_m,overlap_spacings";
     if (plastic_) h << ",plastic_J,max_plastic_strain";
     if (fracture_) h << ",failed_count";
     if (thermal_) h << ",max_temperature_K";
@@ -115,7 +115,8 @@ class History {
     }
     if (sim_.contact())
       r << "," << fmt17(nb > 1 ? sim_.contact()->axial_force_on(1) : 0.0) << ","
-        << sim_.contact()->active_pairs();
+        << sim_.contact()->active_pairs() << "," << fmt17(sim_.contact()->max_overlap_m()) << ","
+        << fmt17(sim_.contact()->max_overlap_spacings());
     if (plastic_)
       r << "," << fmt17(en.plastic) << ","
         << fmt17(*std::max_element(ps.plastic_strain.begin(), ps.plastic_strain.end()));
@@ -239,6 +240,12 @@ json DriverState::to_json() const {
               {"max_energy_error", max_energy_error},
               {"max_escaped", max_escaped},
               {"first_escape_s", first_escape_s},
+              {"max_overlap_m", max_overlap_m},
+              {"max_overlap_spacings", max_overlap_spacings},
+              {"max_overlap_time_s", max_overlap_time_s},
+              {"first_deep_overlap_s", first_deep_overlap_s},
+              {"max_overlap_at", {max_overlap_at[0], max_overlap_at[1]}},
+              {"max_overlap_body", max_overlap_body},
               {"initial_energy_J", initial_energy_J},
               {"energy_scale_J", energy_scale_J},
               {"limited_by", limited_by},
@@ -269,6 +276,18 @@ DriverState DriverState::parse(const std::string& text) {
   // Run health (added after the checkpoint format's first version: absent means none seen).
   if (j.contains("max_escaped")) d.max_escaped = long(number("max_escaped"));
   if (j.contains("first_escape_s")) d.first_escape_s = number("first_escape_s");
+  if (j.contains("max_overlap_m")) {
+    d.max_overlap_m = number("max_overlap_m");
+    d.max_overlap_spacings = number("max_overlap_spacings");
+    d.max_overlap_time_s = number("max_overlap_time_s");
+    d.first_deep_overlap_s = number("first_deep_overlap_s");
+    const json& at = j.contains("max_overlap_at") ? j["max_overlap_at"] : json();
+    if (!at.is_array() || at.size() != 2 || !at[0].is_number() || !at[1].is_number() ||
+        !std::isfinite(at[0].get<double>()) || !std::isfinite(at[1].get<double>()))
+      throw CheckpointError("its driver record is unreadable: max_overlap_at: expected [r, z]");
+    d.max_overlap_at = Vec2(at[0].get<double>(), at[1].get<double>());
+    d.max_overlap_body = int(number("max_overlap_body"));
+  }
   const json& f = j.contains("frames") ? j["frames"] : json();
   if (!f.is_array()) throw CheckpointError("its driver record is unreadable: frames: expected an array");
   for (const auto& e : f) {
@@ -460,6 +479,20 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     }
   };
 
+  // The contact's overlap (run health, Contact::max_overlap_m) at every evaluated state.
+  auto track_overlap = [&] {
+    const Contact* c = sim.contact();
+    if (!c) return;
+    if (c->max_overlap_m() > ds.max_overlap_m) {
+      ds.max_overlap_m = c->max_overlap_m();
+      ds.max_overlap_time_s = sim.time();
+      ds.max_overlap_at = sim.particles().x[c->max_overlap_particle()];
+      ds.max_overlap_body = sim.particles().body[c->max_overlap_particle()];
+    }
+    ds.max_overlap_spacings = std::max(ds.max_overlap_spacings, c->max_overlap_spacings());
+    if (c->max_overlap_spacings() > 1.0 && ds.first_deep_overlap_s < 0) ds.first_deep_overlap_s = sim.time();
+  };
+  if (!opt.restart) track_overlap();
   const bool tty = !opt.quiet && isatty(STDERR_FILENO);
   double last_print = -1.0;
   g_signal.store(0);
@@ -488,6 +521,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       if (first_contact < 0) first_contact = sim.time();
       last_contact = sim.time();
     }
+    track_overlap();
     const bool last = sim.time() >= t_end * (1.0 - 1e-12);
     outputs(last);
     if (ck_every > 0 && sim.step() % ck_every == 0 && !energy_blowup)
@@ -587,8 +621,38 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   }
   if (sim.ghost_particles() > 0) s["wall_ghost_particles"] = sim.ghost_particles();
   if (sim.contact()) {
-    s["contact"] = {{"first_time_s", first_contact >= 0 ? json(first_contact) : json(nullptr)},
-                    {"last_time_s", last_contact >= 0 ? json(last_contact) : json(nullptr)}};
+    s["contact"] = {{"formulation", scene.contact.formulation},
+                    {"first_time_s", first_contact >= 0 ? json(first_contact) : json(nullptr)},
+                    {"last_time_s", last_contact >= 0 ? json(last_contact) : json(nullptr)},
+                    {"max_overlap_m", ds.max_overlap_m},
+                    {"max_overlap_spacings", ds.max_overlap_spacings},
+                    {"max_overlap_time_s", ds.max_overlap_time_s >= 0 ? json(ds.max_overlap_time_s) : json(nullptr)},
+                    {"max_overlap_at_m", {ds.max_overlap_at[0], ds.max_overlap_at[1]}},
+                    {"max_overlap_body", ds.max_overlap_body >= 0 && ds.max_overlap_body < int(scene.bodies.size())
+                                             ? json(scene.bodies[ds.max_overlap_body].name)
+                                             : json(nullptr)},
+                    {"first_overlap_past_one_spacing_s",
+                     ds.first_deep_overlap_s >= 0 ? json(ds.first_deep_overlap_s) : json(nullptr)}};
+    if (ds.first_deep_overlap_s >= 0) {
+      char w[400];
+      std::snprintf(w, sizeof w,
+                    "the bodies interpenetrated by more than one particle spacing (%.3g spacings, %.3g m, "
+                    "deepest at t = %.3g s; first past one spacing at t = %.3g s): the contact did not hold "
+                    "there (docs/stability.md, contact at penetration speeds: contact.formulation "
+                    "\"signed_gap\").",
+                    ds.max_overlap_spacings, ds.max_overlap_m, ds.max_overlap_time_s, ds.first_deep_overlap_s);
+      s["warnings"].push_back(w);
+      std::fprintf(stderr, "csph: warning: %s\n", w);
+    }
+    if (sim.fixed_dt_over_contact() > 0) {
+      char w[300];
+      std::snprintf(w, sizeof w,
+                    "on %ld steps the fixed time.dt_s was above the contact penalty's stability limit "
+                    "(docs/stability.md): set time.dt_s to null for CFL steps, which respect it.",
+                    sim.fixed_dt_over_contact());
+      s["warnings"].push_back(w);
+      std::fprintf(stderr, "csph: warning: %s\n", w);
+    }
   }
   const auto& tm = sim.timers();
   s["timers_s"] = {{"neighbors", tm.neighbors}, {"material", tm.material}, {"continuum", tm.continuum},

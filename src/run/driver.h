@@ -56,6 +56,12 @@ struct DriverState {
   double max_energy_error = 0.0, initial_energy_J = 0.0, energy_scale_J = 0.0;
   long max_escaped = 0;          // run health: most particles out of their body at a history row
   double first_escape_s = -1.0;  // when the first left (−1: none)
+  // Contact overlap (Contact::max_overlap_m), every step: the deepest and when; the first time
+  // past one spacing (−1: never).
+  double max_overlap_m = 0.0, max_overlap_spacings = 0.0, max_overlap_time_s = -1.0;
+  double first_deep_overlap_s = -1.0;
+  Vec2 max_overlap_at{0.0, 0.0};  // where the deepest was (the particle's position), m
+  int max_overlap_body = -1;
   std::map<std::string, long> limited_by;  // time-step criterion -> steps it set
   double wall_seconds = 0.0;               // of the runs so far
 

@@ -108,7 +108,8 @@ ShapeDesc parse_shape(const JsonNode& n) {
 bool is_history_column(const std::string& c, const SceneDesc& sc) {
   static const std::vector<std::string> always{
       "time_s", "step", "dt_s", "kinetic_J", "internal_J", "contact_stored_J", "contact_damped_J", "total_J",
-      "momentum_z_kgmps", "abs_momentum_z_kgmps", "contact_force_N", "contact_pairs", "plastic_J",
+      "momentum_z_kgmps", "abs_momentum_z_kgmps", "contact_force_N", "contact_pairs", "overlap_m",
+      "overlap_spacings", "plastic_J",
       "max_plastic_strain", "failed_count", "max_temperature_K", "escaped_particles"};
   if (std::find(always.begin(), always.end(), c) != always.end()) return true;
   for (const auto& b : sc.bodies)
@@ -203,10 +204,17 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
 
   if (auto c = root.child("contact")) {
     sc.contact.method = c->string("method", "csph", {"csph", "rsph", "none"});
-    sc.contact.boundary_threshold = c->number("boundary_threshold", 0.88, Bounds::range(0.1, 0.999));
+    sc.contact.formulation = c->string("formulation", "paper", {"paper", "signed_gap"});
+    sc.contact.boundary_search = c->string("boundary_search", "near", {"near", "all"});
+    // s_b: the paper's 0.88; the signed gap's 0.99 — near another body every particle whose
+    // colour sum is short of a full support acts (docs/stability.md: at 0.88 the face particles
+    // of a shocked, disordered face lose the flag and the other body flows in past them).
+    sc.contact.boundary_threshold = c->number("boundary_threshold", sc.contact.formulation == "signed_gap" ? 0.99 : 0.88,
+                                              Bounds::range(0.1, 0.999));
     sc.contact.critical_angle_deg = c->number("critical_angle_deg", 70.0, Bounds::range(0.0, 180.0));
     sc.contact.stiffness_coefficient =
-        c->string("stiffness_coefficient", "youngs", {"youngs", "none"});
+        c->string("stiffness_coefficient", sc.contact.formulation == "signed_gap" ? "p_wave" : "youngs",
+                  {"youngs", "p_wave", "none"});
     sc.contact.colour_volume =
         c->string("colour_volume", "spacing_squared", {"spacing_squared", "mass_density"});
     sc.contact.penalty_scale = c->number("penalty_scale", 1.0, Bounds::range(0.0, 1e3));
@@ -312,7 +320,7 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
     static const std::vector<std::string> known{
         "velocity", "pressure", "stress", "density", "internal_energy", "smoothing_length", "mass",
         "sound_speed", "von_mises_stress", "plastic_strain", "failed", "boundary", "colour", "normal",
-        "contact_force", "penetration", "temperature"};
+        "contact_force", "penetration", "overlap", "temperature"};
     if (std::find(known.begin(), known.end(), f) == known.end()) {
       std::string names;
       for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;

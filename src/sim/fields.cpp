@@ -86,6 +86,9 @@ std::vector<FieldSpec> registered_fields(const Simulation& sim) {
     f.push_back({"penetration", "m", 1, {}, [](const Simulation& s, std::vector<double>& out) {
                    out = s.contact()->penetration();
                  }});
+    f.push_back({"overlap", "m", 1, {}, [](const Simulation& s, std::vector<double>& out) {
+                   out = s.contact()->overlap();
+                 }});
   }
   return f;
 }

@@ -120,6 +120,7 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
 
   evaluate();
   update_material(true);
+  if (contact_) contact_power_ = contact_->damping_power();
 }
 
 Simulation::~Simulation() = default;
@@ -155,6 +156,7 @@ void Simulation::build_neighbors(const std::vector<Vec2>& x) {
   if (need_real_list_) {
     cells_.build(x, reach);
     cells_.neighbors(x, ps_.body, filter_, nl_);
+    if (contact_) contact_->set_candidates(ps_, cells_, x, skin_);
   }
   if (!ghosts_) return;
   // Ghosts of every particle within the kernel's reach (plus the skin) of a mirror wall: until
@@ -267,7 +269,7 @@ void Simulation::evaluate() {
   double t3 = now();
   timers_.continuum += t3 - t2;
   if (contact_) {
-    contact_->compute(ps_, cells_, nl_);
+    contact_->compute(ps_, nl_);
     timers_.contact += now() - t3;
   }
   apply_boundary_conditions();
@@ -326,7 +328,10 @@ void Simulation::apply_boundary_conditions() {
 }
 
 StepLimit Simulation::choose_dt() const {
-  if (scene_.dt_s) return {*scene_.dt_s, "fixed", -1};
+  if (scene_.dt_s) {
+    if (contact_ && *scene_.dt_s > contact_->stable_dt()) ++fixed_dt_over_contact_;
+    return {*scene_.dt_s, "fixed", -1};
+  }
   const double h = scene_.h;
   StepLimit best{std::numeric_limits<double>::infinity(), "sound", -1};
   const int n = int(ps_.size());
@@ -340,6 +345,9 @@ StepLimit Simulation::choose_dt() const {
     if (visc < best.dt) best = {visc, "viscosity", i};
     if (acc < best.dt) best = {acc, "acceleration", i};
   }
+  // The penalty's own stability limit (Contact::stable_dt), from the pairs of the last evaluation.
+  if (contact_ && contact_->stable_dt() < best.dt)
+    best = {contact_->stable_dt(), "contact", contact_->stable_dt_particle()};
   best.dt *= scene_.cfl;
   return best;
 }
@@ -353,6 +361,11 @@ const StepLimit& Simulation::advance() {
   rhoh_.resize(n);
   eh_.resize(n);
   Sh_.resize(n);
+  if (contact_) {  // the start of the step's velocities and contact forces, for the contact work
+    v_old_ = ps_.v;
+    contact_force_old_ = contact_->force();
+  }
+  const double power_old = contact_power_;
   double t0 = now();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
@@ -384,10 +397,15 @@ const StepLimit& Simulation::advance() {
   t_ += dt;
   evaluate();
   t0 = now();
-  double wp = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : wp)
+  double wp = 0.0, wc = 0.0;
+  const bool tally = contact_ != nullptr;
+  const std::vector<Vec2>* fc = tally ? &contact_->force() : nullptr;
+#pragma omp parallel for schedule(static) reduction(+ : wp, wc)
   for (int i = 0; i < n; ++i) {
     ps_.v[i] = vh_[i] + hdt * ps_.dv[i];
+    // The contact forces' share of the kick's kinetic-energy change, exactly:
+    // ΔKE_i = ¼ dt (v_i^n + v_i^{n+1})·(F_i^n + F_i^{n+1}) for the leapfrog's two half kicks.
+    if (tally) wc += (v_old_[i] + ps_.v[i]).dot(contact_force_old_[i] + (*fc)[i]);
     ps_.rho[i] = rhoh_[i] + hdt * ps_.drho[i];
     ps_.e[i] = eh_[i] + hdt * ps_.de[i];
     ps_.S[i] = Sh_[i] + hdt * ps_.dS[i];
@@ -409,10 +427,14 @@ const StepLimit& Simulation::advance() {
     }
   }
   plastic_work_ += wp;
+  contact_work_ -= 0.25 * dt * wc;
   if (!scene_.walls.empty()) apply_walls();
   update_material(true);
   timers_.update += now() - t0;
-  if (contact_) damped_energy_ += dt * contact_->damping_power();
+  if (contact_) {
+    contact_power_ = contact_->damping_power();
+    damped_energy_ += hdt * (power_old + contact_power_);
+  }
   ++step_;
   return limit_;
 }
@@ -494,6 +516,13 @@ void Simulation::save_state(CheckpointData& ck) const {
   ck.put_value("sim.damped_energy", damped_energy_);
   ck.put_value("sim.plastic_work", plastic_work_);
   ck.put_value("sim.wall_energy", wall_energy_);
+  if (contact_) {  // the contact work's tally and the forces of the state the step starts from
+    ck.put_value("sim.contact_work", contact_work_);
+    ck.put_value("sim.contact_power", contact_power_);
+    ck.put_array("sim.contact_force", contact_->force());
+    ck.put_value("sim.contact_stable_dt", contact_->stable_dt());
+    ck.put_value("sim.contact_stable_dt_particle", std::int64_t(contact_->stable_dt_particle()));
+  }
   ck.put_array("sim.x_at_build", x_at_build_);
   ps_.for_each_array([&ck](const char* name, const auto& a) { ck.put_array(std::string("particles.") + name, a); });
 }
@@ -509,6 +538,16 @@ void Simulation::restore_state(const CheckpointData& ck) {
   damped_energy_ = ck.get_value<double>("sim.damped_energy");
   plastic_work_ = ck.get_value<double>("sim.plastic_work");
   wall_energy_ = ck.get_value<double>("sim.wall_energy");
+  if (contact_) {
+    contact_work_ = ck.get_value<double>("sim.contact_work");
+    contact_power_ = ck.get_value<double>("sim.contact_power");
+    ck.get_array("sim.contact_force", contact_->force(), n);
+    const double sdt = ck.get_value<double>("sim.contact_stable_dt");
+    const auto sdp = ck.get_value<std::int64_t>("sim.contact_stable_dt_particle");
+    if (!(sdt > 0.0) || sdp < -1 || sdp >= std::int64_t(n))
+      throw CheckpointError("sim.contact_stable_dt: expected a positive step and a particle index");
+    contact_->restore_stable_dt(sdt, int(sdp));
+  }
   ck.get_array("sim.x_at_build", x_at_build_, n);
   check_restored_state();
   // The list the interrupted run was using, rebuilt from the same positions.
@@ -558,7 +597,7 @@ Energies Simulation::energies() const {
   en.kinetic = ke;
   en.internal = ie;
   en.shear_elastic = se;
-  if (contact_) en.contact = contact_->stored_energy();
+  if (contact_) en.contact = contact_work_ - damped_energy_;
   en.damped = damped_energy_;
   en.plastic = plastic_work_;
   en.wall = wall_energy_;

@@ -27,14 +27,16 @@ class Contact;
 
 struct StepLimit {
   double dt = 0.0;
-  std::string reason;  // "fixed", "sound", "viscosity", "acceleration"
+  std::string reason;  // "fixed", "sound", "viscosity", "acceleration", "contact"
   int particle = -1;   // the particle that sets it
 };
 
 struct Energies {
   double kinetic = 0.0, internal = 0.0;
-  double contact = 0.0;  // stored in the penalty springs
-  double damped = 0.0;   // taken by the contact's rate (dashpot) term so far
+  // The work the contact forces have taken from the bodies so far (tallied step by step, so the
+  // balance closes while pairs come and go) is contact + damped:
+  double contact = 0.0;  // what of it the rate term did not dissipate: held in the penalty springs
+  double damped = 0.0;   // dissipated by the contact's rate (dashpot) term so far
   double wall = 0.0;     // kinetic energy taken by "projection" walls so far
   double plastic = 0.0;  // plastic work so far (part of `internal`)
   double shear_elastic = 0.0;  // Σ V S:S/(4G): recoverable deviatoric strain energy (part of `internal`)
@@ -65,6 +67,8 @@ class Simulation {
   const std::vector<std::string>& modules() const { return modules_; }
   const Contact* contact() const { return contact_.get(); }
   std::size_t neighbor_pairs() const { return nl_.pairs(); }
+  // Steps whose fixed time.dt_s was above the contact's stability limit (a warning).
+  long fixed_dt_over_contact() const { return fixed_dt_over_contact_; }
 
   // Advances one step; returns the step's limit. Never throws on instability: call check().
   const StepLimit& advance();
@@ -132,6 +136,11 @@ class Simulation {
   long step_ = 0;
   double max_initial_speed_ = 0.0;
   double damped_energy_ = 0.0;
+  double contact_work_ = 0.0;         // Σ over steps of −∫ F_contact·v dt, J
+  std::vector<Vec2> v_old_;           // v at the start of the step (contact work)
+  std::vector<Vec2> contact_force_old_;  // the contact forces of the step's start
+  double contact_power_ = 0.0;        // the rate term's dissipation at the current state, W
+  mutable long fixed_dt_over_contact_ = 0;  // steps whose fixed dt exceeded Contact::stable_dt
   double plastic_work_ = 0.0;
   double wall_energy_ = 0.0;
   bool any_jc_ = false;

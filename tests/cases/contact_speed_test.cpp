@@ -1,0 +1,204 @@
+// Contact at penetration speeds (issue 12): the overlap measure, the signed-gap formulation at
+// ±100 to ±1,000 m/s, the energy balance while pairs come and go, the penalty's time-step limit.
+// docs/stability.md ("Contact at penetration speeds") has the measurements these tests pin.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/run_support.h"
+#include "cases/scene_support.h"
+
+using namespace csph;
+using nlohmann::json;
+
+namespace {
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+std::string set(const std::string& key, double v) { return key + "=" + json(v).dump(); }
+
+// Two blocks, the bottom one z ∈ [−10 d0, 0] wide 40 d0 and the top one from −δ up, lattice-fitted
+// (multiples of d0 = h/nph); the top one moving down at `speed`.
+json blocks(const std::string& geometry, double delta, double speed = 0.0) {
+  const double d0 = 2e-4 / 1.65;
+  const bool axi = geometry == "axisymmetric";
+  const double x0 = axi ? 0.0 : -20 * d0;
+  const json lower = {{"type", "box"}, {"min", {x0, -10 * d0}}, {"max", {20 * d0, 0.0}}};
+  const json upper = {{"type", "box"}, {"min", {x0, -delta}}, {"max", {20 * d0, 10 * d0 - delta}}};
+  json sc = test::base_scene(geometry, json::array({test::body("lower", lower), test::body("upper", upper, 0, -speed)}));
+  sc["time"] = {{"end_s", 1e-11}, {"dt_s", 1e-11}};
+  return sc;
+}
+
+// The paper's rods (configs/rod_impact.json) at ±speed, h = 0.2 mm (2,640 particles), CFL 0.3.
+SceneDesc rods(double speed, const std::string& kernel, double end_s, std::vector<std::string> extra = {}) {
+  std::vector<std::string> o{"checks=[]", "resolution.h=2e-4", "time.dt_s=null", "time.cfl=0.3",
+                             set("time.end_s", end_s), "bodies.0.velocity=[0, " + json(speed).dump() + "]",
+                             "bodies.1.velocity=[0, " + json(-speed).dump() + "]", "contact.formulation=\"signed_gap\"",
+                             "output.render.enabled=false", "output.history_interval_s=2e-8",
+                             "output.frame_interval_s=1",
+                             "kernel=" + json{{"type", kernel}}.dump()};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return load_scene(test::config("rod_impact.json"), o);
+}
+
+struct Outcome {
+  std::string status;
+  double overlap_spacings, energy_error, momentum_ratio;
+  long escaped;
+};
+
+// Runs through the driver (history every 20 ns: the energy balance is the largest error over the
+// rows, so throughout the contact) and reads summary.json.
+Outcome run_case(const SceneDesc& sc, const std::string& dir) {
+  Simulation sim(sc);
+  const RunResult r = test::run_driver(sim, dir);
+  const json s = read_json(std::string(CSPH_BINARY_DIR) + "/" + dir + "/summary.json");
+  INFO(r.message);
+  return {r.status, s["contact"]["max_overlap_spacings"].get<double>(), s["energy"]["max_relative_error"].get<double>(),
+          std::abs(s["momentum_z_kgmps"]["final"].get<double>()) / s["momentum_z_kgmps"]["abs_sum"].get<double>(),
+          s["escaped_particles"]["max"].get<long>()};
+}
+
+void check_holds(const Outcome& o, const std::string& what) {
+  INFO(what << ": " << o.status << ", deepest overlap " << o.overlap_spacings << " spacings, energy error "
+            << o.energy_error << ", |Σ m v_z| / Σ |m v_z| = " << o.momentum_ratio << ", escaped " << o.escaped);
+  CHECK(o.status == "completed");
+  CHECK(o.overlap_spacings < 0.5);   // issue 12: overlap below half a spacing
+  CHECK(o.energy_error < 0.02);      // issue 12: balance within 2 %, at every history row
+  CHECK(o.momentum_ratio < 1e-12);   // pair forces equal and opposite: round-off
+  CHECK(o.escaped == 0);
+}
+
+}  // namespace
+
+TEST_CASE("overlap: a block driven through another without contact force reads v t", "[case][contact]") {
+  // penalty_scale 0: no contact force, so the top block translates rigidly at 100 m/s through the
+  // bottom one and the true overlap is δ = v t. The measure reads the other body's colour sum
+  // against the continuum half-plane's (contact.h); the lattice sum differs from it by a few per
+  // cent (measured at h/d0 = 1.65: 0.194 for 0.206, 1.060 for 1.031, 2.591 for 2.475 spacings,
+  // plane strain and axisymmetric alike), hence 6 % + 0.02 spacings up to 2.5 spacings. Past
+  // one spacing the summary warns.
+  const double d0 = 2e-4 / 1.65, v = 100.0;
+  for (const char* geo : {"plane_strain", "axisymmetric"}) {
+    json sc = blocks(geo, 0.0, v);
+    sc["contact"]["penalty_scale"] = 0.0;
+    sc["time"] = {{"end_s", 3e-6}, {"dt_s", 1e-9}};
+    sc["output"] = {{"history_interval_s", 2.5e-7}, {"render", {{"enabled", false}}}};
+    Simulation sim(test::scene(sc));
+    const std::string dir = std::string("overlap_through_") + geo;
+    test::run_driver(sim, dir);
+    std::ifstream h(std::string(CSPH_BINARY_DIR) + "/" + dir + "/history.csv");
+    std::string header, row;
+    std::getline(h, header);
+    auto column_index = [&](const std::string& name) {
+      int k = 0;
+      for (std::size_t a = 0; a < header.size(); ++a) {
+        if (header.compare(a, name.size() + 1, name + ",") == 0 && (a == 0 || header[a - 1] == ',')) return k;
+        if (header[a] == ',') ++k;
+      }
+      return -1;
+    };
+    auto field = [](const std::string& line, int k) {
+      std::size_t a = 0;
+      for (int c = 0; c < k; ++c) a = line.find(',', a) + 1;
+      return std::stod(line.substr(a, line.find(',', a) - a));
+    };
+    const int kt = column_index("time_s"), ko = column_index("overlap_m"), ks = column_index("overlap_spacings");
+    REQUIRE(ko > 0);
+    int rows = 0;
+    while (std::getline(h, row)) {
+      const double delta = v * field(row, kt);
+      if (delta > 2.5 * d0) break;
+      INFO(geo << ": true " << delta / d0 << " spacings, read " << field(row, ko) / d0);
+      CHECK(std::abs(field(row, ko) - delta) <= 0.06 * delta + 0.02 * d0);
+      CHECK(field(row, ks) == Approx(field(row, ko) / d0).epsilon(1e-9));  // equal spacings
+      ++rows;
+    }
+    CHECK(rows >= 9);
+    const json s = read_json(std::string(CSPH_BINARY_DIR) + "/" + dir + "/summary.json");
+    CHECK(s["contact"]["max_overlap_spacings"].get<double>() > 2.5);
+    CHECK(s["warnings"].dump().find("interpenetrated") != std::string::npos);
+  }
+  // A block placed 0.3 d0 into the other (the most t = 0 allows: no particle inside the other
+  // shape) reads it at t = 0, and is not warned of.
+  Simulation placed(test::scene(blocks("plane_strain", 0.3 * d0)));
+  CHECK(placed.contact()->max_overlap_m() == Approx(0.3 * d0).epsilon(0.06));
+  test::run_driver(placed, "overlap_placed");
+  const json s = read_json(std::string(CSPH_BINARY_DIR) + "/overlap_placed/summary.json");
+  CHECK_FALSE(s.contains("warnings"));
+}
+
+TEST_CASE("signed gap: the paper's rods at ±100 and ±300 m/s (ring kernel) hold", "[case][contact]") {
+  // h = 0.2 mm, 3 µs: the interface shock (≈ 4.6 and 14 GPa) and the rim's release, before the
+  // waves return from the rods' ends (2L/c_bar = 8.1 µs). Measured: overlap 0.049 and 0.051
+  // spacings, energy error 1.6e-4 and 2.6e-4. The paper's formulation at ±300 m/s: 3.6 spacings
+  // (docs/stability.md).
+  check_holds(run_case(rods(100.0, "gaussian_ring", 3e-6), "signed_rods_100"), "±100 m/s");
+  check_holds(run_case(rods(300.0, "gaussian_ring", 3e-6), "signed_rods_300"), "±300 m/s");
+}
+
+TEST_CASE("signed gap: the rods at ±1000 m/s (Wendland C2) hold through the 40 GPa shock", "[case][contact]") {
+  // Measured at h = 0.2 mm, 3 µs: overlap 0.20 spacings, energy error 4.4e-3, no escapee. The
+  // paper's formulation: past one spacing at 0.25 µs.
+  check_holds(run_case(rods(1000.0, "wendland_c2", 3e-6), "signed_rods_1000_w"), "±1000 m/s, Wendland C2");
+}
+
+TEST_CASE("signed gap: the rods at ±1000 m/s (Wendland C2), the whole contact", "[long][contact]") {
+  check_holds(run_case(rods(1000.0, "wendland_c2", 2e-5), "signed_rods_1000_w_long"), "±1000 m/s, 20 µs");
+}
+
+TEST_CASE("signed gap: the rods at ±1000 m/s with the ring kernel", "[long][contact][!mayfail]") {
+  // Known gap, measured at h = 0.2 mm: past one spacing at 0.22 µs, near the axis (r < 0.6 mm),
+  // unstable at 2.9 µs (a particle compressed past the Hugoniot's limit). The ring kernel's rows
+  // next to the axis are disordered by the 40 GPa shock (radial velocities of several hundred
+  // m/s where the exact flow has none); Wendland C2 (area-weighted) holds the same impact.
+  check_holds(run_case(rods(1000.0, "gaussian_ring", 3e-6), "signed_rods_1000_ring"), "±1000 m/s, ring kernel");
+}
+
+TEST_CASE("the contact's time-step limit keeps a stiff penalty stable", "[case][contact]") {
+  // penalty_scale 30 at ±100 m/s: the penalty's spring is 30× stiffer and its period ≈ 5× shorter
+  // than a particle's sound crossing; CFL steps then take the contact limit (Contact::stable_dt)
+  // and the run stays stable and conservative. The same at the sound-speed step, fixed, runs
+  // above that limit: the summary warns of it.
+  const SceneDesc sc = rods(100.0, "wendland_c2", 1e-6, {"contact.penalty_scale=30"});
+  Simulation sim(sc);
+  const RunResult r = test::run_driver(sim, "stiff_penalty_cfl");
+  const json s = read_json(std::string(CSPH_BINARY_DIR) + "/stiff_penalty_cfl/summary.json");
+  INFO(r.message << " " << s["time_step"].dump() << " energy " << s["energy"]["max_relative_error"]);
+  CHECK(r.status == "completed");
+  CHECK(s["time_step"]["limited_by"].contains("contact"));
+  CHECK(s["energy"]["max_relative_error"].get<double>() < 0.02);
+  const double sound_dt = 0.3 * 2e-4 / 5900.0;  // CFL h/c_L of elastic iron, above the limit
+  SceneDesc fixed = rods(100.0, "wendland_c2", 1e-7, {"contact.penalty_scale=30", set("time.dt_s", sound_dt)});
+  Simulation sim2(fixed);
+  test::run_driver(sim2, "stiff_penalty_fixed");
+  const json s2 = read_json(std::string(CSPH_BINARY_DIR) + "/stiff_penalty_fixed/summary.json");
+  CHECK(sim2.fixed_dt_over_contact() > 0);
+  CHECK(s2["warnings"].dump().find("stability limit") != std::string::npos);
+}
+
+TEST_CASE("the paper's formulation is unchanged: its penetration folds over past the centres", "[case][contact]") {
+  // contact.formulation "paper": p = d0 − |r·n| (Eq. 24), so the aligned pairs of blocks 0.3 d0
+  // into each other read p = 0.3 d0 in both formulations; driven (without force) to 1.4 d0, the
+  // crossed aligned pairs fold to p = 0.6 d0 under the paper's and read 1.4 d0 signed.
+  const double d0 = 2e-4 / 1.65, v = 100.0;
+  for (const char* f : {"paper", "signed_gap"}) {
+    json sc = blocks("plane_strain", 0.0, v);
+    sc["contact"]["penalty_scale"] = 0.0;
+    sc["contact"]["formulation"] = f;
+    sc["time"] = {{"end_s", 1.4 * d0 / v}, {"dt_s", 1.4 * d0 / v / 1000}};
+    Simulation sim(test::scene(sc));
+    while (sim.time() < sc["time"]["end_s"].get<double>() * (1 - 1e-9)) sim.advance();
+    double pmax = 0;
+    for (double p : sim.contact()->penetration()) pmax = std::max(pmax, p);
+    INFO(f << ": deepest pair penetration " << pmax / d0 << " d0 at a true overlap of 1.4 d0");
+    if (std::string(f) == "paper") CHECK(pmax < 0.61 * d0);
+    else CHECK(pmax == Approx(1.4 * d0).epsilon(1e-6));
+  }
+}
