@@ -15,6 +15,9 @@ using nlohmann::json;
 namespace {
 
 constexpr double kHuge = 1e300;
+// Coulomb μ above this is a slip of the pen (measured dry metal pairs: 0.1–1.5; "sticking"
+// needs no more than the sliding bound v_t/(3(1+e)v_n) of the impact).
+constexpr double kMaxFriction = 10.0;
 
 MaterialDesc parse_material(const JsonNode& n, const std::string& name) {
   MaterialDesc m;
@@ -211,6 +214,7 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
         c->string("colour_volume", "spacing_squared", {"spacing_squared", "mass_density"});
     sc.contact.penalty_scale = c->number("penalty_scale", 1.0, Bounds::range(0.0, 1e3));
     sc.contact.damping = c->string("damping", "paper", {"paper", "approach_only"});
+    sc.contact.friction = c->number("friction", 0.0, Bounds::range(0.0, kMaxFriction));
   } else {
     sc.contact.method = "csph";
   }
@@ -294,6 +298,14 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
       wd.method = w.string("method", "mirror", {"mirror", "projection"});
       if (sc.geometry == Geometry::axisymmetric && std::abs(wd.normal[0]) > 1e-12)
         w.fail("normal", "an axial normal [0, ±1] in axisymmetric geometry (a wall is a plane z = const)", nullptr);
+      wd.friction = w.number("friction", sc.contact.friction, Bounds::range(0.0, kMaxFriction));
+      if (wd.method == "mirror" && wd.friction > 0.0)
+        w.fail("friction",
+               std::string("0 for a \"mirror\" wall (friction needs method \"projection\": the mirror wall's "
+                           "normal force is spread through the ghosts' kernel sums and not separable per particle)") +
+                   (w.has("friction") ? "" : "; the wall inherits contact.friction = " + (std::ostringstream() << sc.contact.friction).str() +
+                                              ", set this wall's \"friction\": 0 to keep it frictionless"),
+               nullptr);
       sc.walls.push_back(wd);
     }
   }

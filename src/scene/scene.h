@@ -85,7 +85,7 @@ struct ProbeDesc {
   int body = -1;  // restrict to one body (index), or -1: nearest particle of any body
 };
 
-// A rigid, frictionless planar wall: particles may not cross the plane through `point` with
+// A rigid planar wall (frictionless unless `friction` > 0): particles may not cross the plane through `point` with
 // outward unit normal `normal` (pointing into the half-space the bodies occupy).
 //   method "mirror" (default): ghost particles, each the mirror image of a real particle within
 //     the kernel's reach of the plane (velocity and shear stress reflected), enter the continuum
@@ -93,12 +93,15 @@ struct ProbeDesc {
 //     there (tests/cases/wall_test.cpp), tension included: a body does not rebound from it (use
 //     "projection" for that); a particle that crosses the plane is reflected back.
 //   method "projection": the kernel is cut at the plane; a particle is held half its spacing off
-//     it and loses its velocity and acceleration into it (the kinetic energy taken is tallied).
+//     it and loses its velocity and acceleration into it (the kinetic energy taken is tallied);
+//     with friction μ > 0 also tangential velocity and acceleration up to μ times those normal
+//     changes (Coulomb, sticking when the bound allows; Simulation::apply_walls).
 struct WallDesc {
   std::string name;
   Vec2 point{0.0, 0.0};
   Vec2 normal{0.0, 1.0};
   std::string method = "mirror";  // "mirror" | "projection"
+  double friction = 0.0;          // Coulomb μ (default contact.friction); "projection" only
 };
 
 struct ContactDesc {
@@ -109,6 +112,7 @@ struct ContactDesc {
   std::string colour_volume = "spacing_squared";  // Eq. 19 V_j: "spacing_squared" | "mass_density"
   double penalty_scale = 1.0;       // multiplies both terms of Eq. 16
   std::string damping = "paper";    // Eq. 16 rate term: "paper" (signed, total ≥ 0) | "approach_only"
+  double friction = 0.0;            // Coulomb μ body–body, and the walls' default (0: the paper)
 };
 
 // An accuracy check: a metric of the finished run against a reference value with its source

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "physics/contact.h"
+#include "physics/friction.h"
 #include "scene/build.h"
 
 namespace csph {
@@ -293,27 +294,55 @@ void Simulation::apply_walls() {
     // "projection": a particle closer than half its spacing to the plane is put back on that
     // distance and loses the velocity component into the wall (the wall takes the momentum and
     // that kinetic energy, which is tallied as the wall's).
+    const Vec2 nn = w.normal;
+    const double mu = w.friction;
+    const double hdt = 0.5 * limit_.dt;  // the next step's first half-kick (the same step when dt is fixed)
 #pragma omp parallel for schedule(static) reduction(+ : taken)
     for (int i = 0; i < n; ++i) {
-      const double dist = (ps_.x[i] - w.point).dot(w.normal);
+      const double dist = (ps_.x[i] - w.point).dot(nn);
       const double R = 0.5 * ps_.spacing[i];
       if (dist >= R * (1.0 + 1e-9)) continue;  // not touching (to round-off of the last projection)
-      if (dist < R) ps_.x[i] += (R - dist) * w.normal;
-      const double vn = ps_.v[i].dot(w.normal);
+      if (dist < R) ps_.x[i] += (R - dist) * nn;
+      const double vn = ps_.v[i].dot(nn);
+      double dvn = 0.0;  // the normal velocity the wall takes, m/s
       if (vn < 0.0) {
-        ps_.v[i] -= vn * w.normal;
+        ps_.v[i] -= vn * nn;
+        dvn = -vn;
         // The kinetic energy the stop takes is that of the approach, the mid-step velocity the
         // drift and the energy equation used: a pressed particle's own kick into the wall
         // (hdt·a, from forces whose work the energy equation never booked) is not energy lost.
-        const double vh = std::min(0.0, vh_[i].dot(w.normal));
+        const double vh = std::min(0.0, vh_[i].dot(nn));
         taken += 0.5 * ps_.m[i] * vh * vh;
       }
       // While pressed against the wall the wall holds it: drop the acceleration into the wall,
       // so that the next drift does not move it in. Else every step of contact would move it in
       // and project it out again, and the projection would take the work done on it (a rod on
       // an anvil lost 70 % of its energy at dt = 8 ns, tests/cases/wall_test.cpp).
-      const double an = ps_.dv[i].dot(w.normal);
-      if (an < 0.0 && vn <= 0.0) ps_.dv[i] -= an * w.normal;
+      const double an = ps_.dv[i].dot(nn);
+      double dan = 0.0;  // the normal acceleration the wall takes, m/s²
+      if (an < 0.0 && vn <= 0.0) {
+        ps_.dv[i] -= an * nn;
+        dan = -an;
+      }
+      if (mu > 0.0 && (dvn > 0.0 || dan > 0.0)) {
+        // Coulomb friction in impulse form (physics/friction.h, coulomb_velocity_change): the
+        // wall's normal impulse this step is m·dvn now plus m·hdt·dan over the next half-kick,
+        // and with each goes a tangential one of at most μ times it, stopping the slip when it
+        // can (stick) and opposing it at the bound when it cannot (slide). The slip the second
+        // part acts on is that of the next drift, v_t + hdt·a_t. No regularisation parameter:
+        // the step's impulse is the regulariser (Moreau's time stepping).
+        const Vec2 dv_now = coulomb_velocity_change(mu, dvn, tangential_part(ps_.v[i], nn));
+        ps_.v[i] += dv_now;
+        const Vec2 slip_next = tangential_part(ps_.v[i] + hdt * ps_.dv[i], nn);
+        const Vec2 dv_next = coulomb_velocity_change(mu, hdt * dan, slip_next);
+        ps_.dv[i] += dv_next / hdt;
+        // The work friction takes: its velocity change times the slip it acts over, the drift
+        // velocity either side of this instant (the step's mid-step velocity before, the next
+        // one's after): the tangential force times the slip distance, ≥ 0. Booked with the
+        // wall's (wall_J), so the energy balance closes.
+        const Vec2 slip_mid = 0.5 * (tangential_part(vh_[i], nn) + slip_next + dv_next);
+        taken -= ps_.m[i] * (dv_now + dv_next).dot(slip_mid);
+      }
     }
   }
   wall_energy_ += taken;

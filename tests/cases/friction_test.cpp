@@ -1,0 +1,149 @@
+// Coulomb friction on a rigid "projection" wall (scene key walls[].friction / contact.friction,
+// Simulation::apply_walls) against rigid-body impact theory: an elastic steel disc (plane
+// strain: a "sphere" is a disc) strikes the wall y = 0 obliquely at v = (v_t, −v_n).
+//
+// Rigid-disc theory (I = mR²/2, normal impulse J_n = m|Δv_n|, tangential J_t, contact point a
+// lever arm R below the centre; slip of the contact point s = v_t + ωR, ω anticlockwise):
+//  - frictionless (μ = 0): J_t = 0, v_t unchanged;
+//  - sliding throughout: J_t = μ J_n, so |Δv_t| = μ|Δv_n| and ωR = −2μ|Δv_n|; it slides
+//    throughout while the slip change 3μ|Δv_n| stays below v_t, i.e. μ < v_t/(3|Δv_n|)
+//    = v_t/(3(1+e)v_n);
+//  - sticking (μ above that): the slip stops, J_t = m v_t/3, so v_t' = (2/3)v_t and ωR = −v_t'.
+// The body's mean velocity is its momentum over its mass (the internal forces conserve momentum
+// to round-off, so only the wall changes it); ω is its angular momentum about the centre of mass
+// over its moment of inertia there, both summed over the particles.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "cases/run_support.h"
+#include "cases/scene_support.h"
+
+using namespace csph;
+using nlohmann::json;
+
+namespace {
+
+struct DiscImpact {
+  Vec2 v0{0, 0}, v1{0, 0};   // mean velocity before and after (x tangential, y normal)
+  double omega = 0;          // final rigid rotation about the centre of mass, rad/s (anticlockwise)
+  double radius = 0;         // R, m
+  double spacing = 0;        // d0, m
+  double contact_end = -1;   // last step with a wall impulse, s
+  double balance = 0;        // (kinetic + internal + wall tally) at the end / at the start
+  double wall_J = 0, e0 = 0;
+  double min_distance = 1e300;
+  long steps = 0;
+};
+
+// The rigid rotation about the centre of mass: angular momentum over moment of inertia there.
+double rigid_omega(const ParticleSet& ps, const Vec2& vc) {
+  Vec2 xc(0, 0);
+  double m = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) { xc += ps.m[i] * ps.x[i]; m += ps.m[i]; }
+  xc /= m;
+  double L = 0, I = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Vec2 r = ps.x[i] - xc, u = ps.v[i] - vc;
+    L += ps.m[i] * (r[0] * u[1] - r[1] * u[0]);
+    I += ps.m[i] * r.squaredNorm();
+  }
+  return L / I;
+}
+
+// The disc of radius R (plane strain, steel, h as given) starting 10 µm above the wall at
+// (v_t, −v_n), run until half a microsecond after the wall's last impulse. The rotation is
+// taken then: in free flight the SPH sums do not conserve angular momentum exactly (the
+// deviatoric pair forces are not central; a spinning disc loses ~1.4 % of its spin a µs here).
+DiscImpact strike(double mu, double vt, double vn, double h, double R = 2e-3) {
+  const json disc = {{"type", "sphere"}, {"radius", R}, {"center", {0.0, R + 1e-5}}};
+  json j = test::base_scene("plane_strain", json::array({test::body("disc", disc, vt, -vn)}), "none", 60e-6);
+  j["resolution"]["h"] = h;
+  j["time"]["dt_s"] = 8e-9 * h / 2e-4;  // the suite's 8 ns at h = 0.2 mm (CFL ≈ 0.25)
+  j["contact"]["friction"] = mu;
+  j["walls"] = json::array({{{"point", {0.0, 0.0}}, {"normal", {0.0, 1.0}}, {"method", "projection"}}});
+  const SceneDesc sc = test::scene(j);
+  REQUIRE(sc.walls[0].friction == mu);
+  Simulation sim(sc);
+  const auto& ps = sim.particles();
+  auto mean_v = [&] {
+    Vec2 p(0, 0);
+    double m = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) { p += ps.m[i] * ps.v[i]; m += ps.m[i]; }
+    return Vec2(p / m);
+  };
+  DiscImpact out;
+  out.radius = R;
+  out.spacing = sc.spacing();
+  out.v0 = mean_v();
+  const double e0 = sim.energies().total();
+  out.e0 = e0;
+  Vec2 prev = out.v0;
+  while (sim.time() < sc.end_s * (1 - 1e-12)) {
+    sim.advance();
+    ++out.steps;
+    if (auto bad = sim.check()) FAIL("unstable: " << bad->what);
+    const Vec2 v = mean_v();
+    // An impulse above round-off of the momentum: the wall acted in this step.
+    if ((v - prev).norm() > 1e-12 * out.v0.norm()) out.contact_end = sim.time();
+    prev = v;
+    for (std::size_t i = 0; i < ps.size(); ++i) out.min_distance = std::min(out.min_distance, ps.x[i][1]);
+    if (out.contact_end > 0 && sim.time() > out.contact_end + 0.5e-6) break;
+  }
+  out.v1 = mean_v();
+  out.omega = rigid_omega(ps, out.v1);
+  out.wall_J = sim.energies().wall;
+  out.balance = sim.energies().total() / e0;
+  return out;
+}
+
+void report(const char* what, double mu, const DiscImpact& r) {
+  const double dvn = r.v1[1] - r.v0[1], dvt = r.v1[0] - r.v0[0];
+  UNSCOPED_INFO(what << " (mu = " << mu << "): v " << r.v0[0] << ", " << r.v0[1] << " -> " << r.v1[0] << ", "
+                     << r.v1[1] << " m/s; dv_n " << dvn << ", dv_t " << dvt << " (mu dv_n " << mu * dvn
+                     << "), omega R " << r.omega * r.radius << " m/s, contact-point slip "
+                     << r.v1[0] + r.omega * r.radius << " m/s, contact ends " << r.contact_end * 1e6
+                     << " us, " << r.steps << " steps, wall_J " << r.wall_J << " of " << r.e0
+                     << " J, energy balance " << r.balance);
+}
+
+// 45°: v_t = v_n = 10 m/s. With e ≈ 1 the sliding bound is v_t/(3(1+e)v_n) ≈ 1/6.
+constexpr double kV = 10.0;
+constexpr double kH = 2e-4;      // coarse: 17 rings, about 900 particles
+
+}  // namespace
+
+TEST_CASE("friction: a frictionless wall leaves the disc's tangential velocity unchanged", "[case][friction]") {
+  const DiscImpact r = strike(0.0, kV, kV, kH);
+  report("frictionless", 0.0, r);
+  CHECK(r.contact_end > 0);
+  CHECK(r.v1[1] > 0.5 * kV);  // the disc has left the wall
+  CHECK(r.min_distance > 0.0);
+  // Only normal impulses: the tangential momentum is unchanged to round-off (the internal forces
+  // conserve it to ~1e-16 of Σ|m v|; 1e-12 leaves room for the step count).
+  CHECK(r.v1[0] == Approx(r.v0[0]).epsilon(1e-12));
+  // No rotation is given either: the disc's |ω|R stays round-off and vibration small.
+  CHECK(std::abs(r.omega * r.radius) < 1e-3 * kV);
+}
+
+TEST_CASE("friction: sliding, the tangential velocity changes by mu times the normal change", "[case][friction]") {
+  const double mu = 0.1;  // 0.6 of the sliding bound v_t/(3(1+e)v_n) ≈ 1/6 at 45°
+  const DiscImpact r = strike(mu, kV, kV, kH);
+  report("sliding", mu, r);
+  const double dvn = r.v1[1] - r.v0[1], dvt = r.v1[0] - r.v0[0];
+  CHECK(dvn > 1.5 * kV);  // rebounds (e > 0.5)
+  CHECK(dvt < 0.0);       // friction opposes the slip
+  CHECK(std::abs(dvt) == Approx(mu * std::abs(dvn)).epsilon(0.01));
+  // Still slipping forward at the end: the sliding regime held.
+  CHECK(r.v1[0] + r.omega * r.radius > 0.0);
+  CHECK(r.balance == Approx(1.0).epsilon(2e-3));
+}
+
+TEST_CASE("friction: sticking, the contact point's slip stops (rigid disc: v_t -> 2/3 v_t)", "[case][friction]") {
+  const double mu = 0.5;  // 3× the sliding bound
+  const DiscImpact r = strike(mu, kV, kV, kH);
+  report("sticking", mu, r);
+  CHECK(r.v1[0] == Approx(2.0 / 3.0 * r.v0[0]).epsilon(0.05));
+  CHECK(std::abs(r.v1[0] + r.omega * r.radius) < 0.05 * kV);
+  CHECK(r.balance == Approx(1.0).epsilon(2e-3));
+}
