@@ -29,6 +29,9 @@ struct DiscImpact {
   double omega = 0;          // final rigid rotation about the centre of mass, rad/s (anticlockwise)
   double radius = 0;         // R, m
   double spacing = 0;        // d0, m
+  double patch_slip = NAN;   // mass-weighted mean tangential velocity of the particles on the
+                             // wall at the instant of deepest compression (mean v_n crosses 0)
+  int patch_count = 0;       // how many particles were on the wall then
   double contact_end = -1;   // last step with a wall impulse, s
   double balance = 0;        // (kinetic + internal + wall tally) at the end / at the start
   double wall_J = 0, e0 = 0;
@@ -55,11 +58,11 @@ double rigid_omega(const ParticleSet& ps, const Vec2& vc) {
 // (v_t, −v_n), run until half a microsecond after the wall's last impulse. The rotation is
 // taken then: in free flight the SPH sums do not conserve angular momentum exactly (the
 // deviatoric pair forces are not central; a spinning disc loses ~1.4 % of its spin a µs here).
-DiscImpact strike(double mu, double vt, double vn, double h, double R = 2e-3) {
+DiscImpact strike(double mu, double vt, double vn, double h, double R = 2e-3, double dt_scale = 1.0) {
   const json disc = {{"type", "sphere"}, {"radius", R}, {"center", {0.0, R + 1e-5}}};
   json j = test::base_scene("plane_strain", json::array({test::body("disc", disc, vt, -vn)}), "none", 60e-6);
   j["resolution"]["h"] = h;
-  j["time"]["dt_s"] = 8e-9 * h / 2e-4;  // the suite's 8 ns at h = 0.2 mm (CFL ≈ 0.25)
+  j["time"]["dt_s"] = dt_scale * 8e-9 * h / 2e-4;  // the suite's 8 ns at h = 0.2 mm (CFL ≈ 0.25)
   j["contact"]["friction"] = mu;
   j["walls"] = json::array({{{"point", {0.0, 0.0}}, {"normal", {0.0, 1.0}}, {"method", "projection"}}});
   const SceneDesc sc = test::scene(j);
@@ -84,6 +87,16 @@ DiscImpact strike(double mu, double vt, double vn, double h, double R = 2e-3) {
     ++out.steps;
     if (auto bad = sim.check()) FAIL("unstable: " << bad->what);
     const Vec2 v = mean_v();
+    if (std::isnan(out.patch_slip) && prev[1] < 0.0 && v[1] >= 0.0) {
+      double mv = 0, m = 0;
+      for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.x[i][1] < 0.5 * ps.spacing[i] * (1 + 1e-9)) {  // held on the plane (apply_walls' test)
+          mv += ps.m[i] * ps.v[i][0];
+          m += ps.m[i];
+          ++out.patch_count;
+        }
+      out.patch_slip = m > 0 ? mv / m : NAN;
+    }
     // An impulse above round-off of the momentum: the wall acted in this step.
     if ((v - prev).norm() > 1e-12 * out.v0.norm()) out.contact_end = sim.time();
     prev = v;
@@ -101,7 +114,8 @@ void report(const char* what, double mu, const DiscImpact& r) {
   const double dvn = r.v1[1] - r.v0[1], dvt = r.v1[0] - r.v0[0];
   UNSCOPED_INFO(what << " (mu = " << mu << "): v " << r.v0[0] << ", " << r.v0[1] << " -> " << r.v1[0] << ", "
                      << r.v1[1] << " m/s; dv_n " << dvn << ", dv_t " << dvt << " (mu dv_n " << mu * dvn
-                     << "), omega R " << r.omega * r.radius << " m/s, contact-point slip "
+                     << "), slip of the particles on the wall at deepest compression " << r.patch_slip << " m/s ("
+                     << r.patch_count << " particles), omega R " << r.omega * r.radius << " m/s, contact-point slip "
                      << r.v1[0] + r.omega * r.radius << " m/s, contact ends " << r.contact_end * 1e6
                      << " us, " << r.steps << " steps, wall_J " << r.wall_J << " of " << r.e0
                      << " J, energy balance " << r.balance);
@@ -127,23 +141,66 @@ TEST_CASE("friction: a frictionless wall leaves the disc's tangential velocity u
 }
 
 TEST_CASE("friction: sliding, the tangential velocity changes by mu times the normal change", "[case][friction]") {
-  const double mu = 0.1;  // 0.6 of the sliding bound v_t/(3(1+e)v_n) ≈ 1/6 at 45°
+  // μ = 0.1: 0.6 of the sliding bound v_t/(3(1+e)v_n) ≈ 0.17 at 45° (e ≈ 0.95).
+  const double mu = 0.1;
   const DiscImpact r = strike(mu, kV, kV, kH);
   report("sliding", mu, r);
   const double dvn = r.v1[1] - r.v0[1], dvt = r.v1[0] - r.v0[0];
   CHECK(dvn > 1.5 * kV);  // rebounds (e > 0.5)
   CHECK(dvt < 0.0);       // friction opposes the slip
-  CHECK(std::abs(dvt) == Approx(mu * std::abs(dvn)).epsilon(0.01));
-  // Still slipping forward at the end: the sliding regime held.
+  // While a particle slides, its tangential impulse is exactly μ times its normal one (both
+  // parts of apply_walls' impulse), so the sums agree to round-off; one particle that stuck
+  // for one step would fall short by far more than 1e-6.
+  CHECK(std::abs(dvt) == Approx(mu * std::abs(dvn)).epsilon(1e-6));
+  // The particles on the wall still slip at the deepest compression, and the contact point at
+  // the end: the sliding regime held throughout.
+  CHECK(r.patch_count > 0);
+  CHECK(r.patch_slip > 0.5 * kV);
   CHECK(r.v1[0] + r.omega * r.radius > 0.0);
+  // Rotation: the angular impulse J_t·ℓ about the centre, ℓ = R − dr/2 the lever arm of the
+  // outer ring's centres (dr = R/17 here: −2.9 %), over the layout's moment of inertia I
+  // (measured 0.9983 of mR²/2): ωR = −2μ|Δv_n|·(ℓ/R)·(mR²/2)/I. ±2 %: the patch's compression
+  // shortens ℓ, and the SPH sums lose angular momentum (a free disc's spin decays ~1.4 %/µs
+  // here, the deviatoric pair forces not being central) while the spin builds over the 5 µs.
+  const double dr = r.radius / std::lround(r.radius / r.spacing);
+  const double rigid = -2.0 * mu * std::abs(dvn) * (1.0 - 0.5 * dr / r.radius) / 0.9983;
+  CHECK(r.omega * r.radius == Approx(rigid).epsilon(0.02));
+  // The friction's work is in wall_J: the balance closes as the frictionless wall's (wall_test.cpp).
+  CHECK(r.wall_J > 0.05 * r.e0);
   CHECK(r.balance == Approx(1.0).epsilon(2e-3));
 }
 
-TEST_CASE("friction: sticking, the contact point's slip stops (rigid disc: v_t -> 2/3 v_t)", "[case][friction]") {
-  const double mu = 0.5;  // 3× the sliding bound
+TEST_CASE("friction: sticking, the particles on the wall stop slipping", "[case][friction]") {
+  // μ = 0.5: 3× the sliding bound, so the slip the contact can stop is stopped.
+  const double mu = 0.5;
   const DiscImpact r = strike(mu, kV, kV, kH);
   report("sticking", mu, r);
+  const double dvn = r.v1[1] - r.v0[1], dvt = r.v1[0] - r.v0[0];
+  // At the deepest compression the particles held on the wall do not slip: the impulse form
+  // stops their tangential velocity exactly when μ times the normal impulse allows (sliding:
+  // 6.9 m/s at the same instant, test above).
+  CHECK(r.patch_count > 0);
+  CHECK(std::abs(r.patch_slip) < 1e-12 * kV);
+  // Coulomb's bound holds, and is not reached: the contact stuck.
+  CHECK(dvt < 0.0);
+  CHECK(std::abs(dvt) < 0.9 * mu * std::abs(dvn));
+  CHECK(r.balance == Approx(1.0).epsilon(2e-3));
+}
+
+TEST_CASE("friction: sticking against rigid-disc theory (v_t -> 2/3 v_t, the slip stops)",
+          "[case][friction][!mayfail]") {
+  // Rigid-disc theory: J_t = m v_t/3, v_t' = (2/3)v_t, the contact point's final slip 0; ±5 %
+  // of v_t. Known gap, measured at h = 0.2 mm: v_t' = 4.08 m/s (−39 %), final slip −7.36 m/s:
+  // the slip reverses, a tangential restitution β = −s'/s ≈ 0.74 (0.70 at h = 0.1 mm; 0.74 at
+  // dt/2; 0.64 at μ = 2; 0.69 at 30°). Not the friction law (the patch is stuck, test above,
+  // and the angular impulse matches the rigid lever arm to 0.3 %) but the disc's elasticity,
+  // which rigid-body theory leaves out: the stuck patch shears the disc, and the tangential
+  // strain energy is given back as it leaves (Maw, Barber & Fawcett, Wear 38 (1976) 101: the
+  // tangential rebound of elastic spheres; wall_J takes only 0.25 J here against the 1.64 J a
+  // rigid stick dissipates).
+  const double mu = 0.5;
+  const DiscImpact r = strike(mu, kV, kV, kH);
+  report("sticking vs rigid disc", mu, r);
   CHECK(r.v1[0] == Approx(2.0 / 3.0 * r.v0[0]).epsilon(0.05));
   CHECK(std::abs(r.v1[0] + r.omega * r.radius) < 0.05 * kV);
-  CHECK(r.balance == Approx(1.0).epsilon(2e-3));
 }
