@@ -299,13 +299,15 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
       if (sc.geometry == Geometry::axisymmetric && std::abs(wd.normal[0]) > 1e-12)
         w.fail("normal", "an axial normal [0, ±1] in axisymmetric geometry (a wall is a plane z = const)", nullptr);
       wd.friction = w.number("friction", sc.contact.friction, Bounds::range(0.0, kMaxFriction));
-      if (wd.method == "mirror" && wd.friction > 0.0)
+      if (wd.method == "mirror" && wd.friction > 0.0) {
+        const json inherited = sc.contact.friction;  // shown as the value refused when not given here
         w.fail("friction",
                std::string("0 for a \"mirror\" wall (friction needs method \"projection\": the mirror wall's "
                            "normal force is spread through the ghosts' kernel sums and not separable per particle)") +
-                   (w.has("friction") ? "" : "; the wall inherits contact.friction = " + (std::ostringstream() << sc.contact.friction).str() +
-                                              ", set this wall's \"friction\": 0 to keep it frictionless"),
-               nullptr);
+                   (w.has("friction") ? "" : "; the wall inherits contact.friction, set this wall's \"friction\": 0 "
+                                             "to keep it frictionless"),
+               w.has("friction") ? nullptr : &inherited);
+      }
       sc.walls.push_back(wd);
     }
   }
