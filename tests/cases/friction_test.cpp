@@ -204,3 +204,50 @@ TEST_CASE("friction: sticking against rigid-disc theory (v_t -> 2/3 v_t, the sli
   CHECK(r.v1[0] == Approx(2.0 / 3.0 * r.v0[0]).epsilon(0.05));
   CHECK(std::abs(r.v1[0] + r.omega * r.radius) < 0.05 * kV);
 }
+
+TEST_CASE("friction: the scene keys, their default and their refusals", "[case][friction]") {
+  const json disc = {{"type", "sphere"}, {"radius", 2e-3}, {"center", {0.0, 2.1e-3}}};
+  auto with = [&](const json& contact, const json& wall) {
+    json j = test::base_scene("plane_strain", json::array({test::body("disc", disc, 1.0, -1.0)}), "none");
+    j["contact"].update(contact);
+    j["walls"] = json::array({wall});
+    return j;
+  };
+  const json proj = {{"point", {0.0, 0.0}}, {"normal", {0.0, 1.0}}, {"method", "projection"}};
+  const json mirror = {{"point", {0.0, 0.0}}, {"normal", {0.0, 1.0}}, {"method", "mirror"}};
+  // The default is frictionless (the paper), and a wall inherits contact.friction unless it sets
+  // its own; the resolved scene (DIR/scene.json) holds both values.
+  CHECK(test::scene(with(json::object(), proj)).walls[0].friction == 0.0);
+  const SceneDesc inherited = test::scene(with({{"friction", 0.3}}, proj));
+  CHECK(inherited.contact.friction == 0.3);
+  CHECK(inherited.walls[0].friction == 0.3);
+  CHECK(inherited.resolved["walls"][0]["friction"] == 0.3);
+  CHECK(inherited.resolved["contact"]["friction"] == 0.3);
+  json own = proj;
+  own["friction"] = 0.7;
+  CHECK(test::scene(with({{"friction", 0.3}}, own)).walls[0].friction == 0.7);
+  // Refused, naming the key: negative, not a number, and any friction on a mirror wall
+  // (inherited included) — its normal force is not separable from the ghost sums.
+  CHECK_THROWS_WITH(test::scene(with({{"friction", -0.1}}, proj)), Catch::Contains("contact.friction: expected a number in [0, 10]"));
+  own["friction"] = "rough";
+  CHECK_THROWS_WITH(test::scene(with(json::object(), own)), Catch::Contains("walls[0].friction: expected a number"));
+  CHECK_THROWS_WITH(test::scene(with({{"friction", 0.3}}, mirror)),
+                    Catch::Contains("walls[0].friction: expected 0 for a \"mirror\" wall"));
+  json mirror0 = mirror;
+  mirror0["friction"] = 0.0;  // a frictionless mirror wall beside body-body friction: accepted
+  CHECK(test::scene(with({{"friction", 0.3}}, mirror0)).walls[0].friction == 0.0);
+}
+
+TEST_CASE("friction: sliding and sticking at h = 0.1 mm", "[case][friction][long]") {
+  // The finer disc (about 3,600 particles): the same identities as at 0.2 mm, same tolerances
+  // and reasons (tests above). Measured: sticking v_t' = 4.27 m/s, final slip −6.95 m/s.
+  const DiscImpact s = strike(0.1, kV, kV, 1e-4);
+  report("sliding, h = 0.1 mm", 0.1, s);
+  CHECK(std::abs(s.v1[0] - s.v0[0]) == Approx(0.1 * std::abs(s.v1[1] - s.v0[1])).epsilon(1e-6));
+  CHECK(s.patch_slip > 0.5 * kV);
+  CHECK(s.balance == Approx(1.0).epsilon(2e-3));
+  const DiscImpact k = strike(0.5, kV, kV, 1e-4);
+  report("sticking, h = 0.1 mm", 0.5, k);
+  CHECK(std::abs(k.patch_slip) < 1e-12 * kV);
+  CHECK(k.balance == Approx(1.0).epsilon(2e-3));
+}
