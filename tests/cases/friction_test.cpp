@@ -192,12 +192,19 @@ TEST_CASE("friction: sticking against rigid-disc theory (v_t -> 2/3 v_t, the sli
   // Rigid-disc theory: J_t = m v_t/3, v_t' = (2/3)v_t, the contact point's final slip 0; ±5 %
   // of v_t. Known gap, measured at h = 0.2 mm: v_t' = 4.08 m/s (−39 %), final slip −7.36 m/s:
   // the slip reverses, a tangential restitution β = −s'/s ≈ 0.74 (0.70 at h = 0.1 mm; 0.74 at
-  // dt/2; 0.64 at μ = 2; 0.69 at 30°). Not the friction law (the patch is stuck, test above,
-  // and the angular impulse matches the rigid lever arm to 0.3 %) but the disc's elasticity,
-  // which rigid-body theory leaves out: the stuck patch shears the disc, and the tangential
-  // strain energy is given back as it leaves (Maw, Barber & Fawcett, Wear 38 (1976) 101: the
-  // tangential rebound of elastic spheres; wall_J takes only 0.25 J here against the 1.64 J a
-  // rigid stick dissipates).
+  // dt/2; 0.64 at μ = 2; 0.69 at 30°). Not the friction law: the patch on the wall stays stuck
+  // throughout (at μ = 5 as at 0.5), and the angular impulse matches the rigid lever arm to
+  // 0.3 %. It is the disc's elasticity, which rigid-body theory leaves out: the disc's rigid
+  // slip v_t + ωR passes through zero at 2.7 µs of the 4.1 µs contact with the patch still
+  // stuck and goes on falling — the shear between the stuck patch and the disc is a tangential
+  // spring, loaded while the slip is forward and unloading as it reverses, the tangential
+  // rebound of elastic bodies (Maw, Barber & Fawcett, Wear 38 (1976) 101); wall_J takes 0.25 J
+  // against the 1.64 J a rigid stick dissipates. Its phase sets the final slip: measured from
+  // the quarter periods (slip zero at 1.65 µs after first touch, deepest compression at
+  // 1.95 µs) ω_t/ω_n ≈ 1.2, so cos(1.2π) ≈ −0.8. Not validated quantitatively: no elastic
+  // reference for the disc is done here, and a linear-spring estimate with Mindlin's
+  // k_t/k_n = 2(1−ν)/(2−ν) = 0.90 (ν = 0.185) and the tangential mass m/3 gives ω_t/ω_n = 1.64,
+  // a final slip of +0.43 s (not reversed): the SPH patch (4 particles) may be too compliant.
   const double mu = 0.5;
   const DiscImpact r = strike(mu, kV, kV, kH);
   report("sticking vs rigid disc", mu, r);
