@@ -192,8 +192,8 @@ TEST_CASE("friction: sticking against rigid-disc theory (v_t -> 2/3 v_t, the sli
   // Rigid-disc theory: J_t = m v_t/3, v_t' = (2/3)v_t, the contact point's final slip 0; ±5 %
   // of v_t. Known gap, measured at h = 0.2 mm: v_t' = 4.08 m/s (−39 %), final slip −7.36 m/s:
   // the slip reverses, a tangential restitution β = −s'/s ≈ 0.74 (0.70 at h = 0.1 mm; 0.74 at
-  // dt/2; 0.64 at μ = 2; 0.69 at 30°). Not the friction law: the patch on the wall stays stuck
-  // throughout (at μ = 5 as at 0.5), and the angular impulse matches the rigid lever arm to
+  // dt/2; 0.64 at μ = 2; 0.69 at 30°). Not the friction law: the patch on the wall is stuck (at
+  // μ = 5 from first touch; at 0.5 from 2.8 µs on, arriving particles first slide), and the angular impulse matches the rigid lever arm to
   // 0.3 %. It is the disc's elasticity, which rigid-body theory leaves out: the disc's rigid
   // slip v_t + ωR passes through zero at 2.7 µs of the 4.1 µs contact with the patch still
   // stuck and goes on falling — the shear between the stuck patch and the disc is a tangential
