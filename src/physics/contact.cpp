@@ -7,6 +7,7 @@
 #include "kernel/cubic_spline.h"
 #include "kernel/gaussian_ring.h"
 #include "material/body_model.h"
+#include "physics/friction.h"
 
 namespace csph {
 
@@ -242,6 +243,7 @@ void Contact::paper_forces(const ParticleSet& ps) {
   const bool use_stiffness = opt_.stiffness_coefficient == "youngs";
   const bool p_wave = opt_.stiffness_coefficient == "p_wave";
   const bool approach_only = opt_.damping == "approach_only";
+  const double mu = opt_.friction;
 
   auto pair = [&](int a, int b) {  // a < b
     PairResult r;
@@ -284,6 +286,12 @@ void Contact::paper_forces(const ParticleSet& ps) {
     r.p = p;
     r.active = true;
     r.power = damp * pdot * coef;
+    if (mu > 0.0) {  // contact.friction: bounded by μ·fmag, the pair's own dashpot below it
+      const Vec2 vab = ps.v[a] - ps.v[b];
+      const Vec2 ft = coulomb_tangential(mu, fmag, nav, vab, zstar * coef);
+      r.f += ft;
+      r.power -= ft.dot(vab);  // ≥ 0: friction's dissipation
+    }
     r.k = estar / d0 * coef;
     r.c = zstar * coef;
     return r;
@@ -329,6 +337,7 @@ void Contact::signed_gap_forces(const ParticleSet& ps) {
   const bool approach_only = opt_.damping == "approach_only";
   const bool p_wave = opt_.stiffness_coefficient == "p_wave";
   const bool youngs = opt_.stiffness_coefficient == "youngs";
+  const double mu = opt_.friction;
 
   // The pair's geometry and contact stress, computed in (low, high) order (bit-identical from
   // both sides). σ ≤ 0 (separating faster than the spring pushes): no force, no weight.
@@ -403,14 +412,21 @@ void Contact::signed_gap_forces(const ParticleSet& ps) {
       const int a = std::min(i, j), b = std::max(i, j);
       const double Aa = ps.m[a] / (ps.rho[a] * ps.spacing[a]), Ab = ps.m[b] / (ps.rho[b] * ps.spacing[b]);
       const double share = 0.5 * g.w * (Aa / wsum_[a] + Ab / wsum_[b]);  // m²
-      const Vec2 fa = -(g.sigma * share) * g.n;  // on a
+      Vec2 fa = -(g.sigma * share) * g.n;  // on a
+      double fric_power = 0.0;
+      if (mu > 0.0) {  // contact.friction: bounded by μ σ share, the pair's own dashpot below it
+        const Vec2 vab = ps.v[a] - ps.v[b];
+        const Vec2 ft = coulomb_tangential(mu, g.sigma * share, g.n, vab, scale * g.zstar * share);
+        fa += ft;
+        fric_power = -ft.dot(vab);
+      }
       f += i == a ? fa : Vec2(-fa);
       pmax = std::max(pmax, g.p);
       k += scale * g.kmod / g.d0 * share;
       c += scale * g.zstar * share;
       if (i == a) {
         ++pairs;
-        power += scale * g.damp * g.pdot * share;
+        power += scale * g.damp * g.pdot * share + fric_power;
       }
     }
     force_[i] = f;

@@ -25,6 +25,9 @@
 //       w_ij = W(|r_ij|) / Σ_k W(|r_ik|): F_ij = σ_ij ½(A_i w_ij/S_i + A_j w_ij/S_j) n_av. A flat
 //       face pressed by p then carries exactly σ = Z* ṗ + K* p/d0 whatever the kernel or h.
 //  Both apply F_j = −F_i (momentum to round-off), scaled by `penalty_scale`, never attractive.
+//  With `contact.friction` μ > 0 a tangential force opposes the pair's slip, bounded by μ times
+//  the pair's normal force and below that a dashpot of the pair's normal rate coefficient
+//  (physics/friction.h: coulomb_tangential); its dissipation joins the rate term's (damping_power).
 //
 // Also per evaluation: the overlap (run health, independent of the formulation): for every
 // particle i within reach of another body B, how far its surface is past B's. B's colour at x_i,
@@ -75,7 +78,7 @@ class Contact {
   int active_pairs() const { return active_pairs_; }
   // Axial (z/y) force that the other bodies exert on body b, N (per unit depth in plane strain).
   double axial_force_on(int b) const;
-  double damping_power() const { return damping_power_; }  // W, ≥ 0: the rate term's Σ Z* ṗ² share
+  double damping_power() const { return damping_power_; }  // W, ≥ 0: the rate term's and friction's
   // Deepest overlap of the last evaluation: metres, and in spacings ((d_i + d_j)/2).
   double max_overlap_m() const { return max_overlap_m_; }
   double max_overlap_spacings() const { return max_overlap_sp_; }

@@ -99,6 +99,22 @@ Measured measure(const CheckDesc& c, const HistoryTable& h, const ContactTimes& 
     if (v->empty()) return missing("history.csv has no rows");
     return {v->back(), ""};
   }
+  if (c.metric == "history_max") {
+    const auto* t = h.column("time_s");
+    const auto* v = h.column(c.column);
+    if (!t || !v) return missing("no column " + c.column + " in history.csv (columns: " + h.names + ")");
+    const bool windowed = c.window_s[1] > c.window_s[0];
+    if (windowed && (t->empty() || t->back() < c.window_s[1] * (1.0 - 1e-9)))
+      return missing("the run ended before the window's end (" + std::to_string(c.window_s[1]) + " s)");
+    std::optional<double> best;
+    for (std::size_t i = 0; i < t->size(); ++i) {
+      if (windowed && ((*t)[i] < c.window_s[0] * (1.0 - 1e-12) || (*t)[i] > c.window_s[1] * (1.0 + 1e-12))) continue;
+      if (!best || (*v)[i] > *best) best = (*v)[i];
+    }
+    if (!best) return missing(windowed ? "no history row in the window; lower output.history_interval_s"
+                                       : "history.csv has no rows");
+    return {*best, ""};
+  }
   if (c.metric == "first_crossing_s") {
     const auto* t = h.column("time_s");
     const auto* v = h.column(c.column);

@@ -8,6 +8,8 @@
 //   history_mean             mean of a history column over the rows in window_s = [t0, t1]
 //   first_crossing_s         first time a history column crosses `level` (linear interpolation)
 //   final_value              a history column's value in the last row (a Taylor bar's <body>.length_m)
+//   history_max              largest value of a history column over its rows (in window_s, if given:
+//                            a peak contact force from contact_force_N)
 // relative_error = (value − reference) / |reference|; pass = |relative_error| ≤ tolerance, or null
 // without a tolerance. A metric the run cannot give (no contact, the run ended before the
 // window) has value, relative_error and pass null and a "message".

@@ -132,7 +132,7 @@ CheckDesc parse_check(const JsonNode& n, const SceneDesc& sc) {
     n.fail("name", "a name no other check has, without spaces, commas or quotes (it names study.csv columns)", nullptr);
   c.metric = n.string("metric", std::nullopt,
                       {"contact_duration_s", "mean_contact_force_N", "final_mean_velocity_mps", "history_mean",
-                       "first_crossing_s", "final_value"});
+                       "first_crossing_s", "final_value", "history_max"});
   c.reference = n.number("reference", std::nullopt, Bounds::range(-1e300, 1e300));
   if (c.reference == 0.0) n.fail("reference", "a non-zero reference (errors are relative to it)", nullptr);
   c.source = n.string("source", std::nullopt);
@@ -143,13 +143,18 @@ CheckDesc parse_check(const JsonNode& n, const SceneDesc& sc) {
     if (std::none_of(sc.bodies.begin(), sc.bodies.end(), [&](const BodyDesc& b) { return b.name == c.body; }))
       n.fail("body", "the name of a body", nullptr);
   }
-  if (c.metric == "history_mean" || c.metric == "first_crossing_s" || c.metric == "final_value") {
+  if (c.metric == "history_mean" || c.metric == "first_crossing_s" || c.metric == "final_value" ||
+      c.metric == "history_max") {
     c.column = n.string("column", std::nullopt);
     if (!is_history_column(c.column, sc))
       n.fail("column", "a history.csv column of this scene (e.g. probe.<probe>.stress_zz_Pa, <body>.mean_vz_mps)",
              nullptr);
   }
   if (c.metric == "history_mean") {
+    c.window_s = n.vec2("window_s", std::nullopt, Bounds::range(0.0, 1e3));
+    if (!(c.window_s[1] > c.window_s[0])) n.fail("window_s", "[t0, t1] with t1 > t0", nullptr);
+  }
+  if (c.metric == "history_max" && n.has("window_s")) {  // optional: the whole run without it
     c.window_s = n.vec2("window_s", std::nullopt, Bounds::range(0.0, 1e3));
     if (!(c.window_s[1] > c.window_s[0])) n.fail("window_s", "[t0, t1] with t1 > t0", nullptr);
   }
@@ -207,7 +212,7 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
 
   if (auto c = root.child("contact")) {
     sc.contact.method = c->string("method", "csph", {"csph", "rsph", "none"});
-    sc.contact.formulation = c->string("formulation", "paper", {"paper", "signed_gap"});
+    sc.contact.formulation = c->string("formulation", "signed_gap", {"signed_gap", "paper"});
     sc.contact.boundary_search = c->string("boundary_search", "near", {"near", "all"});
     // s_b: the paper's 0.88; the signed gap's 0.99 — near another body every particle whose
     // colour sum is short of a full support acts (docs/stability.md: at 0.88 the face particles

@@ -106,11 +106,11 @@ struct WallDesc {
 
 struct ContactDesc {
   std::string method = "csph";      // "csph" | "rsph" | "none"
-  std::string formulation = "paper";  // "paper" (Eqs. 16, 21, 24) | "signed_gap" (contact.h)
+  std::string formulation = "signed_gap";  // "signed_gap" (contact.h) | "paper" (Eqs. 16, 21, 24)
   std::string boundary_search = "near";  // colour sums: "near" (within reach of another body) | "all"
-  double boundary_threshold = 0.88; // s_b: colour sum below it marks a boundary particle
+  double boundary_threshold = 0.99; // s_b: colour sum below it marks a boundary particle (paper: 0.88)
   double critical_angle_deg = 70.0; // θc of Eq. 22
-  std::string stiffness_coefficient = "youngs"; // Eq. 16 λ2 term: "youngs" E*, "p_wave" (ρc²)*, or "none"
+  std::string stiffness_coefficient = "p_wave"; // Eq. 16 λ2 term: "youngs" E*, "p_wave" (ρc²)*, or "none" (paper: youngs)
   std::string colour_volume = "spacing_squared";  // Eq. 19 V_j: "spacing_squared" | "mass_density"
   double penalty_scale = 1.0;       // multiplies both terms of Eq. 16
   std::string damping = "paper";    // Eq. 16 rate term: "paper" (signed, total ≥ 0) | "approach_only"

@@ -176,6 +176,30 @@ TEST_CASE("a contact check of a run without the CSPH contact reports no value, n
   CHECK(saw_contact_metric);
 }
 
+TEST_CASE("history_max: the largest value of a column, over the run or a window", "[unit][checks]") {
+  // A hand-written history: contact_force_N peaks at 900 N at 3 us; inside [0, 2] us at 700 N.
+  const SceneDesc sc = load_scene(
+      rod_config(),
+      {R"(checks=[{"name":"peak","metric":"history_max","column":"contact_force_N","reference":1000,"source":"x","tolerance":0.05},)"
+       R"({"name":"early","metric":"history_max","column":"contact_force_N","window_s":[0,2e-6],"reference":700,"source":"x"},)"
+       R"({"name":"late","metric":"history_max","column":"contact_force_N","window_s":[0,9e-6],"reference":1,"source":"x"},)"
+       R"({"name":"negative","metric":"history_max","column":"left.mean_vz_mps","reference":-1,"source":"x"}])"});
+  const std::string dir = std::string(CSPH_BINARY_DIR) + "/checks_history_max";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/history.csv") << "time_s,step,left.mean_vz_mps,contact_force_N,contact_pairs\n"
+                                          "0,0,-3,0,0\n1e-6,1,-2,700,2\n2e-6,2,-4,650,2\n3e-6,3,-5,900,3\n4e-6,4,-6,0,0\n";
+  const nlohmann::json rows = evaluate_checks(sc, dir, {});
+  REQUIRE(rows.size() == 4);
+  CHECK(row_named(rows, "peak")["value"].get<double>() == 900.0);
+  CHECK(row_named(rows, "peak")["relative_error"].get<double>() == Approx(-0.1));
+  CHECK(row_named(rows, "peak")["pass"] == false);
+  CHECK(row_named(rows, "early")["value"].get<double>() == 700.0);
+  CHECK(row_named(rows, "late")["value"].is_null());  // the run ended before the window's end
+  CHECK_THAT(row_named(rows, "late")["message"].get<std::string>(), Catch::Contains("ended before"));
+  CHECK(row_named(rows, "negative")["value"].get<double>() == -2.0);  // a maximum, not the largest |value|
+}
+
 TEST_CASE("Pareto front of cost and error", "[unit][checks]") {
   const std::vector<double> cost{1, 2, 3, 4, 2, NAN};
   const std::vector<double> err{0.5, 0.3, 0.3, 0.1, 0.6, 0.0};

@@ -258,3 +258,63 @@ TEST_CASE("friction: sliding and sticking at h = 0.1 mm", "[case][friction][long
   CHECK(std::abs(k.patch_slip) < 1e-12 * kV);
   CHECK(k.balance == Approx(1.0).epsilon(2e-3));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Body–body friction (the CSPH pair force): the disc strikes a steel block instead of the wall.
+
+namespace {
+
+// The disc's mean velocity after striking a block 12 mm × 3 mm (its top face y = 0) at
+// (v_t, −v_n), CSPH contact of the given formulation, μ as given; run until 1 µs after the last
+// pair let go (or 15 µs: the contact lasts ≈ 4 µs).
+std::pair<Vec2, Vec2> strike_block(double mu, const std::string& formulation, double vt, double vn) {
+  const double R = 2e-3;
+  const json disc = {{"type", "sphere"}, {"radius", R}, {"center", {0.0, R + 2e-5}}};
+  const json block = {{"type", "box"}, {"min", {-6e-3, -3e-3}}, {"max", {6e-3, 0.0}}};
+  json j = test::base_scene("plane_strain", json::array({test::body("disc", disc, vt, -vn), test::body("block", block)}),
+                            "csph", 15e-6);
+  j["contact"]["friction"] = mu;
+  j["contact"]["formulation"] = formulation;
+  j["time"] = {{"end_s", 15e-6}, {"cfl", 0.3}};
+  Simulation sim(test::scene(j));
+  const auto& ps = sim.particles();
+  auto disc_v = [&] {
+    Vec2 p(0, 0);
+    double m = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.body[i] == 0) { p += ps.m[i] * ps.v[i]; m += ps.m[i]; }
+    return Vec2(p / m);
+  };
+  const Vec2 v0 = disc_v();
+  double last = -1;
+  bool touched = false;
+  while (sim.time() < 15e-6) {
+    sim.advance();
+    REQUIRE(!sim.check());
+    if (sim.contact()->active_pairs() > 0) { touched = true; last = sim.time(); }
+    if (touched && sim.time() > last + 1e-6) break;
+  }
+  REQUIRE(touched);
+  return {v0, disc_v()};
+}
+
+}  // namespace
+
+TEST_CASE("friction between bodies: a disc striking a block obliquely, sliding", "[case][friction]") {
+  // Each acting pair carries a tangential force of exactly μ times its normal force while it
+  // slides (physics/friction.h), so the disc's own velocity changes obey |Δv_t| = μ|Δv_n|
+  // whatever the block's flexibility; μ = 0 leaves v_t as it was (the pair force is along the
+  // pair normal, and the block's face normals are ±y). Disc at 45°, 10 m/s each way, μ = 0.1:
+  // the rigid-disc bound for sliding throughout is μ < v_t/(3|Δv_n|) ≈ 0.17. Tolerance 5 %:
+  // a pair whose slip falls below μF_n/c sticks on the regularising dashpot (creep), carrying
+  // less than μF_n, and curved normals tilt a pair's normal off the block's.
+  for (const char* f : {"paper", "signed_gap"}) {
+    const auto [a0, a1] = strike_block(0.0, f, 10.0, 10.0);
+    INFO(f << ", μ = 0: v_t " << a0[0] << " → " << a1[0] << ", v_n " << a0[1] << " → " << a1[1]);
+    CHECK(std::abs(a1[0] - a0[0]) < 0.01 * std::abs(a1[1] - a0[1]));  // curved normals: < 1 % of Δv_n
+    const auto [b0, b1] = strike_block(0.1, f, 10.0, 10.0);
+    const double dvt = std::abs(b1[0] - b0[0]), dvn = std::abs(b1[1] - b0[1]);
+    INFO(f << ", μ = 0.1: |Δv_t| = " << dvt << ", μ|Δv_n| = " << 0.1 * dvn);
+    CHECK(dvt == Approx(0.1 * dvn).epsilon(0.05));
+  }
+}
