@@ -74,12 +74,13 @@ void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
   // Not evaluated ("near" search, farther than the reach from every other body): −1.
   colour_.assign(n, opt_.boundary_search == "all" ? 0.0 : -1.0);
   normal_.assign(n, Vec2(0, 0));
-  const bool spacing_volume = opt_.colour_volume == "spacing_squared";
-  auto area = [&](int j) {
-    // Eq. 19: V_j = dr·dz (the paper), or the particle's current area m/ρ (per radian·r).
-    if (spacing_volume) return ps.spacing[j] * ps.spacing[j];
+  // Eq. 19: V_j = dr·dz (the paper), the particle's current area m/ρ (per radian·r), or the
+  // smaller of the two sums ("smaller": a face flagged if either says so — m/ρ keeps a compressed
+  // face a face, dr·dz the rows next to the axis, where m/(2πρr) scatters).
+  const bool sq = opt_.colour_volume != "mass_density", md = opt_.colour_volume != "spacing_squared";
+  auto area_md = [&](int j) {
     const double vol = ps.m[j] / ps.rho[j];
-    return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 1e-3 * ps.spacing[j])) : vol;
+    return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 0.5 * ps.spacing[j])) : vol;
   };
   const bool all = opt_.boundary_search == "all";
   const int count = all ? n : int(near_.size());
@@ -87,27 +88,44 @@ void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
   for (int k = 0; k < count; ++k) {
     const int i = all ? k : near_[k];
     const Vec2 xi = ps.x[i];
-    double s = 0.0;
-    Vec2 grad(0, 0);
+    double s_sq = 0.0, s_md = 0.0;
+    Vec2 g_sq(0, 0), g_md(0, 0);
     bool self_seen = false;
     for (int q = nl.offset[i]; q < nl.offset[i + 1]; ++q) {
       const int j = nl.index[q];
-      const double Vj = area(j);
+      const double Vsq = ps.spacing[j] * ps.spacing[j], Vmd = md ? area_md(j) : 0.0;
       if (j == i) self_seen = true;
       const Vec2 d = xi - ps.x[j];
       const double dist = d.norm();
-      s += w.value(dist) * Vj;
-      grad -= w.grad_factor(dist) * Vj * d;  // ∇_i W = −g d
+      // (the paper's order of operations, so that "spacing_squared" sums as it always did)
+      const double wd = w.value(dist), gd = w.grad_factor(dist);
+      s_sq += wd * Vsq;
+      g_sq -= gd * Vsq * d;  // ∇_i W = −g d
+      if (md) {
+        s_md += wd * Vmd;
+        g_md -= gd * Vmd * d;
+      }
       if (axi) {  // mirror particle of j across the axis, at (−r_j, z_j)
         const Vec2 dm(xi[0] + ps.x[j][0], d[1]);
         const double distm = dm.norm();
         if (distm < 2.0 * h_) {
-          s += w.value(distm) * Vj;
-          grad -= w.grad_factor(distm) * Vj * dm;
+          const double wm = w.value(distm), gm = w.grad_factor(distm);
+          s_sq += wm * Vsq;
+          g_sq -= gm * Vsq * dm;
+          if (md) {
+            s_md += wm * Vmd;
+            g_md -= gm * Vmd * dm;
+          }
         }
       }
     }
-    if (!self_seen) s += w0 * area(i);
+    if (!self_seen) {
+      s_sq += w0 * ps.spacing[i] * ps.spacing[i];
+      if (md) s_md += w0 * area_md(i);
+    }
+    const bool use_md = md && (!sq || s_md < s_sq);
+    const double s = use_md ? s_md : s_sq;
+    const Vec2 grad = use_md ? g_md : g_sq;
     colour_[i] = s;
     if (s < opt_.boundary_threshold) {
       const double g = grad.norm();
@@ -181,7 +199,7 @@ void Contact::measure_overlap(const ParticleSet& ps) {
   const HalfPlaneColour& table = half_plane_colour();
   auto area = [&](int j) {
     const double vol = ps.m[j] / ps.rho[j];
-    return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 1e-3 * ps.spacing[j])) : vol;
+    return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 0.5 * ps.spacing[j])) : vol;
   };
   double best_m = 0.0, best_sp = 0.0;
   int best_i = -1;

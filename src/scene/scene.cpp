@@ -224,7 +224,8 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
         c->string("stiffness_coefficient", sc.contact.formulation == "signed_gap" ? "p_wave" : "youngs",
                   {"youngs", "p_wave", "none"});
     sc.contact.colour_volume =
-        c->string("colour_volume", "spacing_squared", {"spacing_squared", "mass_density"});
+        c->string("colour_volume", sc.contact.formulation == "signed_gap" ? "smaller" : "spacing_squared",
+                  {"spacing_squared", "mass_density", "smaller"});
     sc.contact.penalty_scale = c->number("penalty_scale", 1.0, Bounds::range(0.0, 1e3));
     sc.contact.damping = c->string("damping", "paper", {"paper", "approach_only"});
     sc.contact.friction = c->number("friction", 0.0, Bounds::range(0.0, kMaxFriction));

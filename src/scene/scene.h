@@ -111,7 +111,7 @@ struct ContactDesc {
   double boundary_threshold = 0.99; // s_b: colour sum below it marks a boundary particle (paper: 0.88)
   double critical_angle_deg = 70.0; // θc of Eq. 22
   std::string stiffness_coefficient = "p_wave"; // Eq. 16 λ2 term: "youngs" E*, "p_wave" (ρc²)*, or "none" (paper: youngs)
-  std::string colour_volume = "spacing_squared";  // Eq. 19 V_j: "spacing_squared" | "mass_density"
+  std::string colour_volume = "smaller";  // Eq. 19 V_j: "smaller" of the two | "mass_density" | "spacing_squared" (paper)
   double penalty_scale = 1.0;       // multiplies both terms of Eq. 16
   std::string damping = "paper";    // Eq. 16 rate term: "paper" (signed, total ≥ 0) | "approach_only"
   double friction = 0.0;            // Coulomb μ body–body, and the walls' default (0: the paper)

@@ -65,13 +65,15 @@ Outcome run_case(const SceneDesc& sc, const std::string& dir) {
           s["escaped_particles"]["max"].get<long>()};
 }
 
-void check_holds(const Outcome& o, const std::string& what) {
+// `symmetric`: the bodies' momenta cancel (the rods), so Σ m v_z stays 0 to round-off; the
+// ball-plate's clamped rim takes momentum (its conservation is tests/cases/ball_plate_test.cpp's).
+void check_holds(const Outcome& o, const std::string& what, bool symmetric = true) {
   INFO(what << ": " << o.status << ", deepest overlap " << o.overlap_spacings << " spacings, energy error "
             << o.energy_error << ", |Σ m v_z| / Σ |m v_z| = " << o.momentum_ratio << ", escaped " << o.escaped);
   CHECK(o.status == "completed");
   CHECK(o.overlap_spacings < 0.5);   // issue 12: overlap below half a spacing
   CHECK(o.energy_error < 0.02);      // issue 12: balance within 2 %, at every history row
-  CHECK(o.momentum_ratio < 1e-12);   // pair forces equal and opposite: round-off
+  if (symmetric) CHECK(o.momentum_ratio < 1e-12);  // pair forces equal and opposite: round-off
   CHECK(o.escaped == 0);
 }
 
@@ -134,18 +136,20 @@ TEST_CASE("overlap: a block driven through another without contact force reads v
   CHECK_FALSE(s.contains("warnings"));
 }
 
-TEST_CASE("signed gap: the paper's rods at ±100 and ±300 m/s (ring kernel) hold", "[case][contact]") {
+TEST_CASE("signed gap: the paper's rods at ±100 and ±300 m/s hold (ring kernel and Wendland C2)", "[case][contact]") {
   // h = 0.2 mm, 3 µs: the interface shock (≈ 4.6 and 14 GPa) and the rim's release, before the
-  // waves return from the rods' ends (2L/c_bar = 8.1 µs). Measured: overlap 0.049 and 0.051
-  // spacings, energy error 1.6e-4 and 2.6e-4. The paper's formulation at ±300 m/s: 3.6 spacings
+  // waves return from the rods' ends (2L/c_bar = 8.1 µs). Measured: ring kernel 0.036 and 0.458
+  // spacings (the latter in the first row next to the axis), energy error 3.2e-4 and 2.3e-4;
+  // Wendland C2 at ±300 m/s 0.088, 4.5e-3. The paper's formulation at ±300 m/s: 3.75 spacings
   // (docs/stability.md).
-  check_holds(run_case(rods(100.0, "gaussian_ring", 3e-6), "signed_rods_100"), "±100 m/s");
-  check_holds(run_case(rods(300.0, "gaussian_ring", 3e-6), "signed_rods_300"), "±300 m/s");
+  check_holds(run_case(rods(100.0, "gaussian_ring", 3e-6), "signed_rods_100"), "±100 m/s, ring kernel");
+  check_holds(run_case(rods(300.0, "gaussian_ring", 3e-6), "signed_rods_300_ring"), "±300 m/s, ring kernel");
+  check_holds(run_case(rods(300.0, "wendland_c2", 3e-6), "signed_rods_300_w"), "±300 m/s, Wendland C2");
 }
 
 TEST_CASE("signed gap: the rods at ±1000 m/s (Wendland C2) hold through the 40 GPa shock", "[case][contact]") {
-  // Measured at h = 0.2 mm, 3 µs: overlap 0.20 spacings, energy error 4.4e-3, no escapee. The
-  // paper's formulation: past one spacing at 0.25 µs.
+  // Measured at h = 0.2 mm, 3 µs: overlap 0.41 spacings (at 0.39 µs, the first shock), energy
+  // error 4.4e-3, no escapee. The paper's formulation: past one spacing at 0.25 µs.
   check_holds(run_case(rods(1000.0, "wendland_c2", 3e-6), "signed_rods_1000_w"), "±1000 m/s, Wendland C2");
 }
 
@@ -154,11 +158,40 @@ TEST_CASE("signed gap: the rods at ±1000 m/s (Wendland C2), the whole contact",
 }
 
 TEST_CASE("signed gap: the rods at ±1000 m/s with the ring kernel", "[long][contact][!mayfail]") {
-  // Known gap, measured at h = 0.2 mm: past one spacing at 0.22 µs, near the axis (r < 0.6 mm),
-  // unstable at 2.9 µs (a particle compressed past the Hugoniot's limit). The ring kernel's rows
-  // next to the axis are disordered by the 40 GPa shock (radial velocities of several hundred
-  // m/s where the exact flow has none); Wendland C2 (area-weighted) holds the same impact.
+  // Known gap, measured at h = 0.2 mm, 3 µs: completes (energy error 3.1e-4) with the faces at
+  // 0.5–0.75 spacings most of the time, and past one spacing from 2.69 µs on the axis itself
+  // (r = 0.007 mm, 3.75 spacings: the measure's ceiling), 2 particles escaped. The ring kernel's
+  // rows next to the axis are disordered by the 40 GPa shock (radial velocities of several
+  // hundred m/s where the exact flow has none); Wendland C2 (area-weighted) holds the same impact.
   check_holds(run_case(rods(1000.0, "gaussian_ring", 3e-6), "signed_rods_1000_ring"), "±1000 m/s, ring kernel");
+}
+
+namespace {
+
+// The paper's ball-plate case (configs/ball_plate.json: steel ball, 10 mm, into the 1 mm clamped
+// plate, ring kernel) at `speed`, the signed gap, CFL 0.3, the ball starting 0.44 mm above the
+// plate, to 20 µs (the ball goes 4 to 20 mm: through the contact's first, hardest phase).
+SceneDesc ball_plate(double speed, double h) {
+  return load_scene(test::config("ball_plate.json"),
+                    {"checks=[]", set("resolution.h", h), "time.dt_s=null", "time.cfl=0.3", "time.end_s=2e-5",
+                     "bodies.0.velocity=[0, " + json(-speed).dump() + "]", "bodies.0.shape.center=[0, 5.5e-3]",
+                     "contact.formulation=\"signed_gap\"", "output.render.enabled=false",
+                     "output.history_interval_s=5e-8", "output.frame_interval_s=1"});
+}
+
+}  // namespace
+
+TEST_CASE("signed gap: the ball-plate case at 500 m/s holds, coarse", "[case][contact]") {
+  // h = 0.4 mm (1,904 particles, 3,568 steps). Measured: overlap 0.03 spacings, energy error
+  // 1.4e-4; at 200 and 1,000 m/s 0.004 and 0.096; at h = 0.2 mm, 500 m/s: 0.062. The paper's
+  // formulation holds the ball-plate to 280 m/s only (docs/stability.md).
+  check_holds(run_case(ball_plate(500.0, 4e-4), "signed_ball_plate_500"), "ball-plate 500 m/s, h = 0.4 mm", false);
+}
+
+TEST_CASE("signed gap: the ball-plate case at 200, 500 and 1,000 m/s, the paper's resolution", "[long][contact]") {
+  for (double v : {200.0, 500.0, 1000.0})
+    check_holds(run_case(ball_plate(v, 2e-4), "signed_ball_plate_fine_" + std::to_string(int(v))),
+                "ball-plate " + std::to_string(int(v)) + " m/s, h = 0.2 mm", false);
 }
 
 TEST_CASE("the contact's time-step limit keeps a stiff penalty stable", "[case][contact]") {
@@ -175,7 +208,8 @@ TEST_CASE("the contact's time-step limit keeps a stiff penalty stable", "[case][
   CHECK(s["time_step"]["limited_by"].contains("contact"));
   CHECK(s["energy"]["max_relative_error"].get<double>() < 0.02);
   const double sound_dt = 0.3 * 2e-4 / 5900.0;  // CFL h/c_L of elastic iron, above the limit
-  SceneDesc fixed = rods(100.0, "wendland_c2", 1e-7, {"contact.penalty_scale=30", set("time.dt_s", sound_dt)});
+  SceneDesc fixed = rods(100.0, "wendland_c2", 1e-7,
+                         {"contact.penalty_scale=30", "time=" + json{{"end_s", 1e-7}, {"dt_s", sound_dt}}.dump()});
   Simulation sim2(fixed);
   test::run_driver(sim2, "stiff_penalty_fixed");
   const json s2 = read_json(std::string(CSPH_BINARY_DIR) + "/stiff_penalty_fixed/summary.json");
@@ -184,19 +218,21 @@ TEST_CASE("the contact's time-step limit keeps a stiff penalty stable", "[case][
 }
 
 TEST_CASE("the paper's formulation is unchanged: its penetration folds over past the centres", "[case][contact]") {
-  // contact.formulation "paper": p = d0 − |r·n| (Eq. 24), so the aligned pairs of blocks 0.3 d0
-  // into each other read p = 0.3 d0 in both formulations; driven (without force) to 1.4 d0, the
-  // crossed aligned pairs fold to p = 0.6 d0 under the paper's and read 1.4 d0 signed.
+  // contact.formulation "paper": p = d0 − |r·n| (Eq. 24): driven (with a negligible force) 1.4 d0
+  // into each other, the crossed pairs of the face rows fold to p = 0.6 d0 under the paper's
+  // and read 1.4 d0 signed (away from the blocks' side edges, whose normals are tilted).
   const double d0 = 2e-4 / 1.65, v = 100.0;
   for (const char* f : {"paper", "signed_gap"}) {
     json sc = blocks("plane_strain", 0.0, v);
-    sc["contact"]["penalty_scale"] = 0.0;
+    sc["contact"]["penalty_scale"] = 1e-9;
     sc["contact"]["formulation"] = f;
     sc["time"] = {{"end_s", 1.4 * d0 / v}, {"dt_s", 1.4 * d0 / v / 1000}};
     Simulation sim(test::scene(sc));
     while (sim.time() < sc["time"]["end_s"].get<double>() * (1 - 1e-9)) sim.advance();
     double pmax = 0;
-    for (double p : sim.contact()->penetration()) pmax = std::max(pmax, p);
+    const auto& ps = sim.particles();
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (std::abs(ps.x[i][0]) < 10 * d0) pmax = std::max(pmax, sim.contact()->penetration()[i]);
     INFO(f << ": deepest pair penetration " << pmax / d0 << " d0 at a true overlap of 1.4 d0");
     if (std::string(f) == "paper") CHECK(pmax < 0.61 * d0);
     else CHECK(pmax == Approx(1.4 * d0).epsilon(1e-6));

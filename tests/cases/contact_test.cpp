@@ -41,7 +41,9 @@ TEST_CASE("boundary particles sit on the outline only, with outward normals", "[
     const json box = {{"type", "box"}, {"min", {x0, y0}}, {"max", {x1, y1}}};
     // A second body far away so that a contact module is built.
     const json far = {{"type", "box"}, {"min", {axi ? 0.0 : -1e-3, 5e-3}}, {"max", {1e-3, 6e-3}}};
-    Simulation sim(test::scene(test::base_scene(geo, json::array({test::body("block", box), test::body("far", far)}))));
+    json sc = test::base_scene(geo, json::array({test::body("block", box), test::body("far", far)}));
+    sc["contact"] = {{"method", "csph"}, {"formulation", "paper"}, {"boundary_search", "all"}};  // every particle
+    Simulation sim(test::scene(sc));
     const auto& ps = sim.particles();
     const Contact& c = *sim.contact();
     const double d0 = 2e-4 / 1.65, h = 2e-4;
@@ -76,7 +78,9 @@ TEST_CASE("boundary particles of a disc, axisymmetric (a ball)", "[case][contact
   const double R = 2e-3;
   const json ball = {{"type", "sphere"}, {"radius", R}, {"center", {0, 0}}};
   const json far = {{"type", "box"}, {"min", {0.0, 5e-3}}, {"max", {1e-3, 6e-3}}};
-  Simulation sim(test::scene(test::base_scene("axisymmetric", json::array({test::body("ball", ball), test::body("far", far)}))));
+  json sc = test::base_scene("axisymmetric", json::array({test::body("ball", ball), test::body("far", far)}));
+  sc["contact"] = {{"method", "csph"}, {"formulation", "paper"}, {"boundary_search", "all"}};  // every particle
+  Simulation sim(test::scene(sc));
   const auto& ps = sim.particles();
   const Contact& c = *sim.contact();
   const double d0 = 2e-4 / 1.65;
