@@ -93,7 +93,8 @@ class History {
     out_.flush();
   }
 
-  void row(const Energies& en) {
+  // Writes one row; returns the run-health count it wrote (Simulation::escapees).
+  Simulation::Escapees row(const Energies& en) {
     const auto& ps = sim_.particles();
     const auto& sc = sim_.scene();
     std::ostringstream r;
@@ -122,8 +123,8 @@ class History {
         << fmt17(*std::max_element(ps.plastic_strain.begin(), ps.plastic_strain.end()));
     if (fracture_) r << "," << std::count(ps.failed.begin(), ps.failed.end(), 1);
     if (thermal_) r << "," << fmt17(*std::max_element(ps.temperature.begin(), ps.temperature.end()));
-    last_escapees_ = sim_.escapees();
-    r << "," << last_escapees_.total;
+    const Simulation::Escapees esc = sim_.escapees();
+    r << "," << esc.total;
     // Each body's extent: axial length (highest − lowest particle plus one spacing, so a
     // lattice body at t = 0 reads its nominal length) and largest radius (|r|/|x| plus half a
     // spacing): a Taylor bar's final length and foot radius.
@@ -139,6 +140,7 @@ class History {
     out_ << r.str() << "\n";
     out_.flush();
     if (!out_) throw IoError("history.csv: write failed (disk full?)");
+    return esc;
   }
 
  private:
@@ -147,9 +149,6 @@ class History {
   std::vector<Vec2> x0_;
   bool plastic_ = false, fracture_ = false, thermal_ = false;
   std::ofstream out_;
-
- public:
-  Simulation::Escapees last_escapees_;  // at the last row
 };
 
 // DIR/profile_<body>.csv: the body's deformed outline as an upper and a lower surface, z of the
@@ -461,8 +460,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     const double eps = 1e-9 * (scene.output.history_interval_s);
     if (force || sim.time() + eps >= next_hist) {
       const Energies en = sim.energies();
-      history.row(en);
-      const auto& esc = history.last_escapees_;
+      const Simulation::Escapees esc = history.row(en);
       if (esc.total > max_escaped) max_escaped = esc.total;
       if (esc.total > 0 && first_escape < 0) first_escape = sim.time();
       if (e_scale > 0) {
