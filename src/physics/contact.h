@@ -20,10 +20,14 @@
 //       E* = E_iE_j/(E_i + E_j), A_i = 2π r_i h (a length h in plane strain);
 //     "signed_gap": p = R_i + R_j − r_ij·n_av, which keeps growing once the centres have
 //       crossed (the paper's |·| folds over: p falls back to 0 at one spacing of overlap), within
-//       the colour kernel's support 2h; the pair's contact stress σ_ij = Z* ṗ + K* p/d0 acts on
-//       the particles' faces, A_i = V_i/d_i, shared among a particle's acting pairs by the weights
-//       w_ij = W(|r_ij|) / Σ_k W(|r_ik|): F_ij = σ_ij ½(A_i w_ij/S_i + A_j w_ij/S_j) n_av. A flat
-//       face pressed by p then carries exactly σ = Z* ṗ + K* p/d0 whatever the kernel or h.
+//       Eq. 21's reach (pairs out to 2h read spurious p from tilted normals and did net work);
+//       the pair's contact stress σ_ij = Z* ṗ + K p/d0, K = 2K_iK_j/(K_i + K_j) (ρc² of the
+//       current state by default), acts on the particles' faces, A_i = V_i/d_i, shared among a
+//       particle's acting pairs by the weights w_ij = W(|r_ij|) / S_i, S_i = Σ_k W(|r_ik|):
+//       F_ij = σ_ij ½(A_i w_ij/S_i + A_j w_ij/S_j) n_av. A flat face pressed by p then carries
+//       exactly σ whatever the kernel or h. Its defaults (scene.cpp) also flag every particle
+//       near another body whose colour sum is short of a full support (threshold 0.99, the
+//       smaller of the dr·dz and m/ρ sums): a shocked face's particles lose the paper's flag.
 //  Both apply F_j = −F_i (momentum to round-off), scaled by `penalty_scale`, never attractive.
 //  With `contact.friction` μ > 0 a tangential force opposes the pair's slip, bounded by μ times
 //  the pair's normal force and below that a dashpot of the pair's normal rate coefficient
