@@ -39,6 +39,20 @@ Vec2 pair_normal(const Vec2& na, const Vec2& nb, const Vec2& rab, double cos_c) 
   return avg;
 }
 
+// Eq. 21: the pair (spacings da, db) at squared distance dist2 is a contact candidate.
+bool within_eq21(double da, double db, double dist2) {
+  const double lim = std::max(0.5 * da, 0.5 * db);
+  return dist2 <= lim * lim + 0.25 * (da + db) * (da + db);
+}
+
+// The area a particle stands for in the colour sums' (r, z) plane: m/ρ, per radian·r in
+// axisymmetry with r no smaller than the first row's d/2 (a particle pushed onto the axis
+// would otherwise blow the sum up).
+double meridian_area(const ParticleSet& ps, int j, bool axi) {
+  const double vol = ps.m[j] / ps.rho[j];
+  return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 0.5 * ps.spacing[j])) : vol;
+}
+
 }  // namespace
 
 Contact::Contact(const SceneDesc& scene, const std::vector<BodyModel>& models)
@@ -78,10 +92,7 @@ void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
   // smaller of the two sums ("smaller": a face flagged if either says so — m/ρ keeps a compressed
   // face a face, dr·dz the rows next to the axis, where m/(2πρr) scatters).
   const bool sq = opt_.colour_volume != "mass_density", md = opt_.colour_volume != "spacing_squared";
-  auto area_md = [&](int j) {
-    const double vol = ps.m[j] / ps.rho[j];
-    return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 0.5 * ps.spacing[j])) : vol;
-  };
+  auto area_md = [&](int j) { return meridian_area(ps, j, axi); };
   const bool all = opt_.boundary_search == "all";
   const int count = all ? n : int(near_.size());
 #pragma omp parallel for schedule(static)
@@ -197,10 +208,7 @@ void Contact::measure_overlap(const ParticleSet& ps) {
   const bool axi = geometry_ == Geometry::axisymmetric;
   const CubicSpline2D w{h_};
   const HalfPlaneColour& table = half_plane_colour();
-  auto area = [&](int j) {
-    const double vol = ps.m[j] / ps.rho[j];
-    return axi ? vol / (2.0 * M_PI * std::max(ps.x[j][0], 0.5 * ps.spacing[j])) : vol;
-  };
+  auto area = [&](int j) { return meridian_area(ps, j, axi); };
   double best_m = 0.0, best_sp = 0.0;
   int best_i = -1;
 #pragma omp parallel
@@ -268,9 +276,7 @@ void Contact::paper_forces(const ParticleSet& ps) {
     const double da = ps.spacing[a], db = ps.spacing[b];
     const Vec2 rab = ps.x[b] - ps.x[a];
     const double dist2 = rab.squaredNorm();
-    const double lim = std::max(0.5 * da, 0.5 * db);
-    const double crit2 = lim * lim + 0.25 * (da + db) * (da + db);
-    if (dist2 > crit2) return r;  // Eq. 21
+    if (!within_eq21(da, db, dist2)) return r;
     const Vec2 nav = pair_normal(normal_[a], normal_[b], rab, cos_c);
     const double p = 0.5 * (da + db) - std::abs(rab.dot(nav));  // Eq. 24
     if (!(p > 0.0)) return r;
@@ -369,8 +375,7 @@ void Contact::signed_gap_forces(const ParticleSet& ps) {
     const Vec2 rab = ps.x[b] - ps.x[a];
     const double dist2 = rab.squaredNorm();
     const double da = ps.spacing[a], db = ps.spacing[b];
-    const double lim = std::max(0.5 * da, 0.5 * db);
-    if (dist2 > lim * lim + 0.25 * (da + db) * (da + db)) return g;  // Eq. 21, as the paper
+    if (!within_eq21(da, db, dist2)) return g;  // as the paper
     g.n = pair_normal(normal_[a], normal_[b], rab, cos_c);
     g.d0 = 0.5 * (da + db);
     g.p = g.d0 - rab.dot(g.n);  // signed: grows on past the centres' crossing
