@@ -8,9 +8,8 @@
 namespace csph::bessel {
 namespace {
 
-constexpr double kTableMax = 32.0;        // table on [0, kTableMax], asymptotic series beyond
-constexpr int kPerUnit = 128;             // grid points per unit of x
-constexpr int kTableSize = int(kTableMax) * kPerUnit + 4;
+constexpr double kTableMax = kNearMax;
+constexpr int kNearIntervals = int(kNearMax) * kNearPerUnit;
 
 // Power series In(x) = Σ_k (x/2)^{2k+n} / (k! (k+n)!), all terms positive: no cancellation.
 // Evaluated as e^{-x} Σ … by carrying the scale in the first term.
@@ -66,50 +65,80 @@ Scaled asymptotic(double x) {
           asymptotic_sum(2, t, terms) / s0};
 }
 
-struct Table {
-  std::vector<std::array<double, 3>> v;  // i0, q1, q2 at x = k / kPerUnit
-  Table() : v(kTableSize) {
-    for (int k = 0; k < kTableSize; ++k) {
-      const Scaled s = reference(double(k) / kPerUnit);
-      v[k] = {s.i0, s.q1, s.q2};
+// Monomial coefficients (in s ∈ [0, 1) from the interval's start) of the cubic through the
+// values y at the nodes s = p[0..3].
+std::array<double, 4> cubic_through(const std::array<double, 4>& p, const std::array<double, 4>& y) {
+  // Newton divided differences, then expansion of the Newton form into monomials.
+  std::array<double, 4> d = y;
+  for (int o = 1; o < 4; ++o)
+    for (int k = 3; k >= o; --k) d[k] = (d[k] - d[k - 1]) / (p[k] - p[k - o]);
+  std::array<double, 4> c{d[3], 0.0, 0.0, 0.0};  // Horner on the Newton form, degree by degree
+  for (int k = 2; k >= 0; --k) {
+    std::array<double, 4> nc{};
+    for (int m = 0; m < 3; ++m) {  // nc = c·(s − p[k]) + d[k]
+      nc[m + 1] += c[m];
+      nc[m] -= c[m] * p[k];
     }
+    nc[0] += d[k];
+    c = nc;
+  }
+  return c;
+}
+
+// Intervals [k, k+1) of a grid whose node values come from `node(k)` ({i0, q1, q2}); the cubic
+// of interval k goes through nodes k−1..k+2 (0..3 for k = 0, where no node −1 exists).
+template <class Node>
+std::vector<double> interval_table(int intervals, Node node) {
+  std::vector<double> out(12 * std::size_t(intervals));
+  for (int k = 0; k < intervals; ++k) {
+    const int first = k == 0 ? 0 : k - 1;
+    std::array<double, 4> p{};
+    std::array<std::array<double, 4>, 3> y{};
+    for (int m = 0; m < 4; ++m) {
+      p[m] = double(first + m - k);
+      const std::array<double, 3> v = node(first + m);
+      for (int f = 0; f < 3; ++f) y[f][m] = v[f];
+    }
+    for (int f = 0; f < 3; ++f) {
+      const std::array<double, 4> c = cubic_through(p, y[f]);
+      for (int m = 0; m < 4; ++m) out[12 * std::size_t(k) + 4 * f + m] = c[m];
+    }
+  }
+  return out;
+}
+
+struct Storage {
+  std::vector<double> near, far;
+  Tables tables;
+  Storage() {
+    near = interval_table(kNearIntervals, [](int k) {
+      const Scaled s = reference(double(k) / kNearPerUnit);
+      return std::array<double, 3>{s.i0, s.q1, s.q2};
+    });
+    // Far nodes at t = k/kFarIntervals, x = kNearMax/t; t = 0 is x = ∞ (all three are 1).
+    // Interval kFarIntervals is reached only at x = kNearMax exactly.
+    far = interval_table(kFarIntervals + 1, [](int k) {
+      if (k == 0) return std::array<double, 3>{1.0, 1.0, 1.0};
+      const double x = kNearMax * kFarIntervals / double(k);
+      const Scaled s = asymptotic(x);
+      return std::array<double, 3>{s.i0 * std::sqrt(2.0 * M_PI * x), s.q1, s.q2};
+    });
+    tables = {near.data(), far.data()};
   }
 };
 
-const Table& table() {
-  static const Table t;  // built once, thread-safe (C++11 magic static)
-  return t;
-}
-
 }  // namespace
+
+const Tables& tables() {
+  static const Storage s;  // built once, thread-safe (C++11 magic static)
+  return s.tables;
+}
 
 Scaled reference(double x) {
   if (x < 0.0) x = 0.0;
-  if (x > kTableMax + 4.0 / kPerUnit) return asymptotic(x);
+  if (x > kTableMax + 4.0 / kNearPerUnit) return asymptotic(x);
   const double i0 = series_scaled(0, x);
   return {i0, series_scaled(1, x) / i0, series_scaled(2, x) / i0};
-}
-
-Scaled scaled(double x) {
-  if (x >= kTableMax) return asymptotic(x);
-  // 4-point Lagrange interpolation on nodes k-1, k, k+1, k+2 (node -1 mirrored: all three
-  // functions are smooth and the table starts at 0, so use nodes 0..3 near the origin).
-  const double u = x * kPerUnit;
-  int k = int(u);
-  if (k < 1) k = 1;
-  const double t = u - k;  // in [-1, 1) near the origin, [0, 1) elsewhere
-  const double w0 = -t * (t - 1.0) * (t - 2.0) / 6.0;
-  const double w1 = (t + 1.0) * (t - 1.0) * (t - 2.0) / 2.0;
-  const double w2 = -(t + 1.0) * t * (t - 2.0) / 2.0;
-  const double w3 = (t + 1.0) * t * (t - 1.0) / 6.0;
-  const auto& v = table().v;
-  const auto& a = v[k - 1];
-  const auto& b = v[k];
-  const auto& c = v[k + 1];
-  const auto& d = v[k + 2];
-  return {w0 * a[0] + w1 * b[0] + w2 * c[0] + w3 * d[0],
-          w0 * a[1] + w1 * b[1] + w2 * c[1] + w3 * d[1],
-          w0 * a[2] + w1 * b[2] + w2 * c[2] + w3 * d[2]};
 }
 
 }  // namespace csph::bessel

@@ -26,12 +26,13 @@ struct PairKernel {
 struct GaussianRing {
   double h;
   double cutoff = 2.0;  // in units of h
+  bessel::Tables tables = bessel::tables();  // copied once per loop: no static guard per pair
 
   double support() const { return cutoff * h; }
 
   PairKernel eval(double ri, double rj, double dist2) const {
     const double ih2 = 1.0 / (h * h);
-    const bessel::Scaled b = bessel::scaled(2.0 * ri * rj * ih2);
+    const bessel::Scaled b = bessel::scaled(2.0 * ri * rj * ih2, tables);
     const double w = std::exp(-dist2 * ih2) * b.i0 / (M_PI * std::sqrt(M_PI) * h * h * h);
     return {w, 2.0 * w * ih2, b.q1, b.q2};
   }
