@@ -34,6 +34,22 @@ endif()
 file(GLOB_RECURSE CSPH_SOLVER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER CSPH_SOLVER_SOURCES EXCLUDE REGEX "src/app/")
 add_library(csph_solver STATIC ${CSPH_SOLVER_SOURCES})
+# The pair loops once per instruction set, chosen at run time (src/physics/pair_kernels.h): the
+# baseline x86-64 build runs on any x86-64, the others only where the CPU has them. No math
+# errno (so that sqrt vectorises; errno is never read) and, on the wide paths, FMA contraction.
+option(CSPH_VEC_REPORT "Print the compiler's vectorisation report for the pair loops" OFF)
+set(CSPH_ISA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/physics/isa)
+set(CSPH_ISA_COMMON -fno-math-errno)
+if(CSPH_VEC_REPORT)
+  list(APPEND CSPH_ISA_COMMON -fopt-info-vec-optimized -fopt-info-vec-missed=${CMAKE_BINARY_DIR}/vec_missed.txt)
+endif()
+set_source_files_properties(${CSPH_ISA_DIR}/pair_kernels_portable.cpp PROPERTIES COMPILE_OPTIONS "${CSPH_ISA_COMMON}")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(${CSPH_ISA_DIR}/pair_kernels_x86_64_v3.cpp PROPERTIES COMPILE_OPTIONS
+                              "-march=x86-64-v3;-ffp-contract=fast;${CSPH_ISA_COMMON}")
+  set_source_files_properties(${CSPH_ISA_DIR}/pair_kernels_x86_64_v4.cpp PROPERTIES COMPILE_OPTIONS
+                              "-march=x86-64-v4;-mprefer-vector-width=512;-ffp-contract=fast;${CSPH_ISA_COMMON}")
+endif()
 target_include_directories(csph_solver PUBLIC src)
 target_link_libraries(csph_solver PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 

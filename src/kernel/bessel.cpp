@@ -85,45 +85,49 @@ std::array<double, 4> cubic_through(const std::array<double, 4>& p, const std::a
   return c;
 }
 
-// Intervals [k, k+1) of a grid whose node values come from `node(k)` ({i0, q1, q2}); the cubic
+// Intervals [k, k+1) of a grid whose node values come from `node(k)` (two functions); the cubic
 // of interval k goes through nodes k−1..k+2 (0..3 for k = 0, where no node −1 exists).
 template <class Node>
 std::vector<double> interval_table(int intervals, Node node) {
-  std::vector<double> out(12 * std::size_t(intervals));
+  std::vector<double> out(kCoefficients * std::size_t(intervals));
   for (int k = 0; k < intervals; ++k) {
     const int first = k == 0 ? 0 : k - 1;
     std::array<double, 4> p{};
-    std::array<std::array<double, 4>, 3> y{};
+    std::array<std::array<double, 4>, 2> y{};
     for (int m = 0; m < 4; ++m) {
       p[m] = double(first + m - k);
-      const std::array<double, 3> v = node(first + m);
-      for (int f = 0; f < 3; ++f) y[f][m] = v[f];
+      const std::array<double, 2> v = node(first + m);
+      for (int f = 0; f < 2; ++f) y[f][m] = v[f];
     }
-    for (int f = 0; f < 3; ++f) {
+    for (int f = 0; f < 2; ++f) {
       const std::array<double, 4> c = cubic_through(p, y[f]);
-      for (int m = 0; m < 4; ++m) out[12 * std::size_t(k) + 4 * f + m] = c[m];
+      for (int m = 0; m < 4; ++m) out[kCoefficients * std::size_t(k) + 4 * f + m] = c[m];
     }
   }
   return out;
 }
 
 struct Storage {
-  std::vector<double> near, far;
+  std::vector<double> all;  // the near intervals, then the far ones, contiguous
   Tables tables;
   Storage() {
-    near = interval_table(kNearIntervals, [](int k) {
-      const Scaled s = reference(double(k) / kNearPerUnit);
-      return std::array<double, 3>{s.i0, s.q1, s.q2};
+    const std::vector<double> near = interval_table(kNearIntervals, [](int k) {
+      if (k == 0) return std::array<double, 2>{1.0, 0.5};  // I1/I0 ~ x/2 at the axis
+      const double x = double(k) / kNearPerUnit;
+      const Scaled s = reference(x);
+      return std::array<double, 2>{s.i0, s.q1 / x};
     });
     // Far nodes at t = k/kFarIntervals, x = kNearMax/t; t = 0 is x = ∞ (all three are 1).
     // Interval kFarIntervals is reached only at x = kNearMax exactly.
-    far = interval_table(kFarIntervals + 1, [](int k) {
-      if (k == 0) return std::array<double, 3>{1.0, 1.0, 1.0};
+    const std::vector<double> far = interval_table(kFarIntervals + 1, [](int k) {
+      if (k == 0) return std::array<double, 2>{1.0, 1.0};
       const double x = kNearMax * kFarIntervals / double(k);
       const Scaled s = asymptotic(x);
-      return std::array<double, 3>{s.i0 * std::sqrt(2.0 * M_PI * x), s.q1, s.q2};
+      return std::array<double, 2>{s.i0 * std::sqrt(2.0 * M_PI * x), s.q1};
     });
-    tables = {near.data(), far.data()};
+    all = near;
+    all.insert(all.end(), far.begin(), far.end());
+    tables = {all.data(), all.data() + near.size()};
   }
 };
 

@@ -5,8 +5,10 @@
 // in the pair loops: x ∈ [0, kNearMax] on a uniform grid in x, x > kNearMax on a uniform grid in
 // t = kNearMax/x ∈ (0, 1] (Ĩ0·sqrt(2πx), I1/I0 and I2/I0 are smooth in t and tend to 1 at
 // t = 0). Each interval stores the monomial coefficients of the 4-point Lagrange cubic through
-// its neighbouring nodes (nodes k−1..k+2; 0..3 on the first interval), so an evaluation is one
-// index and three 3-FMA Horner polynomials. The nodes come from the power series (near) and the
+// its neighbouring nodes (nodes k−1..k+2; 0..3 on the first interval) of two functions, Ĩ0 and
+// I1/I0 (near: (I1/I0)/x, which tends to 1/2 at the axis), so an evaluation is one index and two
+// 3-FMA Horner polynomials; I2/I0 = 1 − (2/x)·I1/I0 follows from the recurrence
+// I2 = I0 − (2/x) I1 with no cancellation in what the kernel uses (1 ± I2/I0). The nodes come from the power series (near) and the
 // Hankel asymptotic series (far), both accurate to round-off. Tested against GSL's
 // gsl_sf_bessel_In_scaled (tests/unit/bessel_test.cpp): relative error below 1e-9 everywhere.
 // Never form e^{+x} and In(x) separately: they overflow near x = 700.
@@ -29,19 +31,19 @@ constexpr double kNearMax = 32.0;  // the near table covers [0, kNearMax)
 constexpr int kNearPerUnit = 128;  // near intervals per unit of x
 constexpr int kFarIntervals = 1024;  // far intervals over t ∈ (0, 1]
 
-// Per interval: {i0, q1, q2} × {c0, c1, c2, c3} of p(s) = c0 + s(c1 + s(c2 + s c3)), s ∈ [0, 1)
-// the position in the interval. Far table: i0 holds Ĩ0·sqrt(2πx).
+// Per interval: {i0, q1} × {c0, c1, c2, c3} of p(s) = c0 + s(c1 + s(c2 + s c3)), s ∈ [0, 1)
+// the position in the interval (8 doubles: one cache line). Near table: q1 holds (I1/I0)/x;
+// far table: i0 holds Ĩ0·sqrt(2πx).
 struct Tables {
   const double* near;  // kNearMax·kNearPerUnit intervals
-  const double* far;   // kFarIntervals + 1 intervals
+  const double* far;   // kFarIntervals + 1 intervals, right after the near ones
 };
 const Tables& tables();  // built once, thread-safe
 
+constexpr int kCoefficients = 8;  // doubles an interval
+
 namespace detail {
-inline Scaled horner(const double* c, double s) {
-  return {c[0] + s * (c[1] + s * (c[2] + s * c[3])), c[4] + s * (c[5] + s * (c[6] + s * c[7])),
-          c[8] + s * (c[9] + s * (c[10] + s * c[11]))};
-}
+inline double horner(const double* c, double s) { return c[0] + s * (c[1] + s * (c[2] + s * c[3])); }
 }  // namespace detail
 
 // Fast evaluation for the pair loops (pass the tables from a loop-invariant copy of tables()).
@@ -49,14 +51,17 @@ inline Scaled scaled(double x, const Tables& tb) {
   if (x < kNearMax) {
     const double u = x * kNearPerUnit;
     const int k = u > 0.0 ? int(u) : 0;  // x < 0 (a ring a round-off across the axis): extrapolated
-    return detail::horner(tb.near + 12 * k, u - k);
+    const double* c = tb.near + kCoefficients * k;
+    const double q1x = detail::horner(c + 4, u - k);  // (I1/I0)/x
+    return {detail::horner(c, u - k), q1x * x, 1.0 - 2.0 * q1x};
   }
   const double t = kNearMax / x;
   const double u = t * kFarIntervals;
   const int k = int(u);
-  Scaled s = detail::horner(tb.far + 12 * k, u - k);
-  s.i0 *= std::sqrt(t * (1.0 / (2.0 * M_PI * kNearMax)));  // 1/sqrt(2πx)
-  return s;
+  const double* c = tb.far + kCoefficients * k;
+  const double q1 = detail::horner(c + 4, u - k);
+  return {detail::horner(c, u - k) * std::sqrt(t * (1.0 / (2.0 * M_PI * kNearMax))), q1,
+          1.0 - 2.0 * q1 * t * (1.0 / kNearMax)};
 }
 inline Scaled scaled(double x) { return scaled(x, tables()); }
 

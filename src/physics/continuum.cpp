@@ -5,9 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kernel/bessel.h"
 #include "kernel/cubic_spline.h"
 #include "kernel/gaussian_ring.h"
 #include "kernel/wendland_c2.h"
+#include "physics/pair_kernels.h"
+
+#include <omp.h>
 
 namespace csph {
 
@@ -212,11 +216,92 @@ void plane_density(const ParticleSet& ps, const NeighborList& nl, const Continuu
 
 }  // namespace
 
+namespace {
+
+// The particle fields the vectorised loops read, as plain arrays, and their outputs; kept from
+// step to step (one per calling thread) so that nothing is allocated per step.
+struct PairWorkspace {
+  std::vector<double> r, z, ur, uz, m, rho, irho, cs, srr, szz, srz, stt;
+  std::vector<double> ar, az, drho, de, Drr, Dzz, Drz, Dtt, spin, mu_max;
+  std::vector<double> scratch;
+
+  pairs::RatesOut outputs(std::size_t n) {
+    for (auto* v : {&ar, &az, &drho, &de, &Drr, &Dzz, &Drz, &Dtt, &spin, &mu_max}) v->resize(n);
+    return {ar.data(), az.data(), drho.data(), de.data(), Drr.data(), Dzz.data(), Drz.data(), Dtt.data(),
+            spin.data(), mu_max.data()};
+  }
+  // Per-thread scratch for the compacted neighbour rows; returns the stride.
+  int make_scratch(const NeighborList& nl, int n) {
+    int row = 0;
+    for (int i = 0; i < n; ++i) row = std::max(row, nl.offset[i + 1] - nl.offset[i]);
+    const int stride = pairs::scratch_doubles(row);
+    scratch.resize(std::size_t(stride) * std::size_t(omp_get_max_threads()));
+    return stride;
+  }
+  void store(ParticleSet& ps) const {
+    const int n = int(ps.size());
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      ps.dv[i] = Vec2(ar[i], az[i]);
+      ps.drho[i] = drho[i];
+      ps.de[i] = de[i];
+      ps.D[i] = Sym4{Drr[i], Dzz[i], Drz[i], Dtt[i]};
+      ps.spin[i] = spin[i];
+      ps.mu_max[i] = mu_max[i];
+    }
+  }
+};
+
+PairWorkspace& workspace() {
+  thread_local PairWorkspace w;
+  return w;
+}
+
+void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
+  PairWorkspace& w = workspace();
+  const int n = int(ps.size());
+  for (auto* v : {&w.r, &w.z, &w.ur, &w.uz, &w.m, &w.rho, &w.irho, &w.cs, &w.srr, &w.szz, &w.srz, &w.stt})
+    v->resize(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    w.r[i] = ps.x[i][0]; w.z[i] = ps.x[i][1]; w.ur[i] = ps.v[i][0]; w.uz[i] = ps.v[i][1];
+    w.m[i] = ps.m[i]; w.rho[i] = ps.rho[i]; w.irho[i] = 1.0 / ps.rho[i]; w.cs[i] = ps.cs[i];
+    // σ/ρ² per particle (compression-positive).
+    const double ir2 = 1.0 / (ps.rho[i] * ps.rho[i]);
+    const Sym4& S = ps.S[i];
+    w.srr[i] = (ps.p[i] - S.rr) * ir2; w.szz[i] = (ps.p[i] - S.zz) * ir2;
+    w.srz[i] = -S.rz * ir2;            w.stt[i] = (ps.p[i] - S.tt) * ir2;
+  }
+  pairs::RingIn in;
+  in.n = n;
+  in.offset = nl.offset.data();
+  in.index = nl.index.data();
+  in.r = w.r.data(); in.z = w.z.data(); in.ur = w.ur.data(); in.uz = w.uz.data(); in.m = w.m.data();
+  in.rho = w.rho.data(); in.irho = w.irho.data(); in.cs = w.cs.data();
+  in.srr = w.srr.data(); in.szz = w.szz.data(); in.srz = w.srz.data(); in.stt = w.stt.data();
+  in.h = prm.h; in.cutoff = prm.cutoff; in.alpha = prm.alpha; in.beta = prm.beta;
+  in.energy = prm.energy;
+  in.correct = prm.correct_gradient;
+  in.axis_fix = prm.axis_correction;
+  in.bessel = bessel::tables().near;
+  in.scratch_stride = w.make_scratch(nl, n);
+  in.scratch = w.scratch.data();
+  const pairs::RatesOut out = w.outputs(n);
+  switch (active_isa()) {
+    case Isa::x86_64_v4: isa_x86_64_v4::ring_rates(in, out); break;
+    case Isa::x86_64_v3: isa_x86_64_v3::ring_rates(in, out); break;
+    default: isa_portable::ring_rates(in, out); break;
+  }
+  w.store(ps);
+}
+
+}  // namespace
+
 void continuum_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
   if (area_weighted(prm))
     area_weighted_rates(ps, nl, prm);
   else if (prm.geometry == Geometry::axisymmetric)
-    rates_loop(ps, nl, prm, GaussianRing{prm.h, prm.cutoff});
+    ring_rates(ps, nl, prm);
   else if (prm.kernel == KernelType::wendland_c2)
     plane_rates<WendlandC2_2D>(ps, nl, prm);
   else

@@ -1,0 +1,4 @@
+// The pair loops compiled for the instruction set "x86_64_v3" (flags: CMakeLists.txt; see
+// src/physics/pair_kernels.h).
+#define CSPH_ISA_NS isa_x86_64_v3
+#include "physics/pair_kernels_impl.h"
