@@ -36,10 +36,11 @@ list(FILTER CSPH_SOLVER_SOURCES EXCLUDE REGEX "src/app/")
 add_library(csph_solver STATIC ${CSPH_SOLVER_SOURCES})
 # The pair loops once per instruction set, chosen at run time (src/physics/pair_kernels.h): the
 # baseline x86-64 build runs on any x86-64, the others only where the CPU has them. No math
-# errno (so that sqrt vectorises; errno is never read) and, on the wide paths, FMA contraction.
+# errno and no trapping math (so that sqrt and the selects vectorise; neither errno nor the FP
+# exception flags are ever read) and, on the wide paths, FMA contraction.
 option(CSPH_VEC_REPORT "Print the compiler's vectorisation report for the pair loops" OFF)
 set(CSPH_ISA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/physics/isa)
-set(CSPH_ISA_COMMON -fno-math-errno)
+set(CSPH_ISA_COMMON -fno-math-errno -fno-trapping-math)
 if(CSPH_VEC_REPORT)
   list(APPEND CSPH_ISA_COMMON -fopt-info-vec-optimized -fopt-info-vec-missed=${CMAKE_BINARY_DIR}/vec_missed.txt)
 endif()

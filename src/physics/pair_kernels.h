@@ -42,7 +42,7 @@ struct RingIn {
   double h, cutoff, alpha, beta;
   bool energy, correct, axis_fix;
   const double* bessel;  // bessel::tables(): near intervals, then far ones
-  double* scratch;       // per thread: 4 × max neighbours doubles (see scratch_doubles)
+  double* scratch;       // per thread: scratch_doubles(longest row) doubles
   int scratch_stride;    // doubles a thread
 };
 
@@ -66,8 +66,11 @@ struct AreaIn {
   int scratch_stride;
 };
 
-// Doubles of per-thread scratch the loops need for a list whose longest row is `max_row`.
-inline int scratch_doubles(int max_row) { return 4 * max_row + 8; }
+// Doubles of per-thread scratch the loops need for a list whose longest row is `max_row`: five
+// arrays (index, dr, dz, d², weight) of the row plus the padding of two sub-rows to whole
+// vectors (kPad pairs each), and a cache line between threads.
+constexpr int kPad = 8;
+inline int scratch_doubles(int max_row) { return 5 * (max_row + 2 * kPad) + 8; }
 
 }  // namespace pairs
 

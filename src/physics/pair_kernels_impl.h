@@ -67,52 +67,110 @@ constexpr int kNearIntervals = 4096;
 struct Bessel3 {
   double i0, q1, q2;
 };
-inline Bessel3 bessel_scaled(const double* tab, double x) {
-  const bool near = x < kNearMax;
-  const double tf = kNearMax / (near ? kNearMax : x);
-  double u = near ? x * kNearPerUnit : tf * kFarIntervals;
-  u = u > 0.0 ? u : 0.0;
-  const int k = int(u);
+// x < 32: the near table (gathers of one cache line per pair).
+inline Bessel3 bessel_near(const double* tab, double x) {
+  // (An integer clamp and an int subscript: a clamped double index or a pointer offset
+  // keep GCC 12 from vectorising the loop, as control flow or as an unanalysable gather.)
+  const double u = x * kNearPerUnit;
+  int k = int(u);
+  k = k < 0 ? 0 : k;  // x < 0 (a ring a round-off across the axis): the first interval, extrapolated
   const double s = u - k;
-  const double* c = tab + 8 * (near ? k : kNearIntervals + k);
-  const double i0 = c[0] + s * (c[1] + s * (c[2] + s * c[3]));
-  const double f1 = c[4] + s * (c[5] + s * (c[6] + s * c[7]));  // near: (I1/I0)/x; far: I1/I0
-  const double scale = near ? 1.0 : std::sqrt(tf * (1.0 / (2.0 * M_PI * kNearMax)));
-  const double q1 = near ? f1 * x : f1;
-  const double q2 = 1.0 - 2.0 * (near ? f1 : f1 * tf * (1.0 / kNearMax));
-  return {i0 * scale, q1, q2};
+  const int c = 8 * k;
+  const double i0 = tab[c] + s * (tab[c + 1] + s * (tab[c + 2] + s * tab[c + 3]));
+  const double q1x = tab[c + 4] + s * (tab[c + 5] + s * (tab[c + 6] + s * tab[c + 7]));  // (I1/I0)/x
+  return {i0, q1x * x, 1.0 - 2.0 * q1x};
+}
+// x ≥ 32: the Hankel asymptotic series of Ĩ0 and Ĩ1 as polynomials in 1/(8x) (no memory
+// traffic), 13 terms: the 14th is below 5e-16 of the sum at x = 32 and smaller beyond.
+// c_k(n) = (−1)^k Π_{m=1..k} (4n² − (2m−1)²)/k! (bessel.cpp).
+inline Bessel3 bessel_far(double x) {
+  const double ix = 1.0 / x, t = 0.125 * ix;
+  double s0 = 208775990187193.19, s1 = -226930424116514.31;  // k = 12
+  s0 = s0 * t + 4735939285909.8643;
+  s1 = s1 * t + -5186981122663.1846;
+  s0 = s0 * t + 118130004863.96486;
+  s1 = s1 * t + -130564742218.06644;
+  s0 = s0 * t + 3272299303.710938;
+  s1 = s1 * t + -3657275692.382813;
+  s0 = s0 * t + 101905514.6484375;
+  s1 = s1 * t + -115492916.60156251;
+  s0 = s0 * t + 3623307.1875;
+  s1 = s1 * t + -4180739.0625000005;
+  s0 = s0 * t + 150077.8125;
+  s1 = s1 * t + -177364.6875;
+  s0 = s0 * t + 7441.875;
+  s1 = s1 * t + -9095.625;
+  s0 = s0 * t + 459.375;
+  s1 = s1 * t + -590.625;
+  s0 = s0 * t + 37.5;
+  s1 = s1 * t + -52.5;
+  s0 = s0 * t + 4.5;
+  s1 = s1 * t + -7.5;
+  s0 = s0 * t + 1;
+  s1 = s1 * t + -3;
+  s0 = s0 * t + 1;
+  s1 = s1 * t + 1;
+  const double q1 = s1 / s0;
+  return {s0 * std::sqrt(ix * (1.0 / (2.0 * M_PI))), q1, 1.0 - 2.0 * q1 * ix};
 }
 
 inline double max_of(double a, double b) { return a > b ? a : b; }
 
-// Compacts row i: the neighbours within reach (d² < rc2), with dr, dz, d², into the scratch.
-inline int compact(const int* idx, int begin, int end, const double* r, const double* z, double ri,
-                   double zi, double rc2, int* js, double* dr, double* dz, double* d2) {
-  int m = 0;
-  for (int k = begin; k < end; ++k) {
-    const int j = idx[k];
-    const double a = ri - r[j], b = zi - z[j];
-    const double q = a * a + b * b;
-    if (q < rc2) {
-      js[m] = j;
-      dr[m] = a;
-      dz[m] = b;
-      d2[m] = q;
-      ++m;
-    }
-  }
-  return m;
-}
-
-// Scratch of one thread: js (as ints in the first block), dr, dz, d2.
+// Scratch of one thread: the compacted pairs' neighbour index (as ints in the first block), dr,
+// dz, d² and weight (1; 0 for the padding).
 struct Scratch {
+  int row;  // capacity of each array
   int* js;
-  double *dr, *dz, *d2;
+  double *dr, *dz, *d2, *wt;
 };
 inline Scratch thread_scratch(double* base, int stride) {
   double* s = base + std::size_t(omp_get_thread_num()) * std::size_t(stride);
-  const int row = (stride - 8) / 4;
-  return {reinterpret_cast<int*>(s), s + row, s + 2 * row, s + 3 * row};
+  const int row = (stride - 8) / 5;
+  return {row, reinterpret_cast<int*>(s), s + row, s + 2 * row, s + 3 * row, s + 4 * row};
+}
+
+// Pads the sub-row [begin, end) up (forward) or down (backward) to a multiple of kPad pairs with
+// copies of its last pair of weight 0: the vector loops then run whole vectors, every padded
+// lane computes finite values from a real geometry, and the weight removes it from every sum.
+inline void pad(const Scratch& sc, int at, int& count, int step) {
+  if (count == 0) return;
+  const int last = at + step * (count - 1);
+  while (count % pairs::kPad != 0) {
+    const int k = at + step * count;
+    sc.js[k] = sc.js[last];
+    sc.dr[k] = sc.dr[last];
+    sc.dz[k] = sc.dz[last];
+    sc.d2[k] = sc.d2[last];
+    sc.wt[k] = 0.0;
+    ++count;
+  }
+}
+
+// Compacts row i into the pairs within reach (d² < rc2), with dr, dz, d²: those with r_j below
+// `split_r` from the front of the scratch (count returned in n_near), the others from the back
+// (n_far), each padded to whole vectors, so that each kind is summed by its own loop (ring
+// kernel: the near Bessel table or the far series; split_r = +inf keeps all at the front).
+inline void compact(const int* idx, int begin, int end, const double* r, const double* z, double ri, double zi,
+                    double rc2, double split_r, const Scratch& sc, int& n_near, int& n_far) {
+  int a = 0, b = sc.row;
+  for (int k = begin; k < end; ++k) {
+    const int j = idx[k];
+    const double rj = r[j];
+    const double u = ri - rj, v = zi - z[j];
+    const double q = u * u + v * v;
+    if (q < rc2) {
+      const int at = rj < split_r ? a++ : --b;
+      sc.js[at] = j;
+      sc.dr[at] = u;
+      sc.dz[at] = v;
+      sc.d2[at] = q;
+      sc.wt[at] = 1.0;
+    }
+  }
+  n_near = a;
+  n_far = sc.row - b;
+  pad(sc, 0, n_near, 1);
+  pad(sc, sc.row - 1, n_far, -1);
 }
 
 // (L_ar, L_az) ← (L_ar, L_az)·M⁻¹, skipped where M is near-singular.
@@ -125,108 +183,157 @@ inline void solve2(double& lr, double& lz, double m00, double m01, double m10, d
   lz = b;
 }
 
+// The sums of particle i over its compacted pairs [begin, end), one kind of Bessel evaluation.
+struct RingSums {
+  double ar = 0, az = 0, evis = 0, mumax = 0;
+  double Lrr = 0, Lrz = 0, Lzr = 0, Lzz = 0, Ltt = 0;  // V_j-weighted: velocity gradient
+  double Grr = 0, Grz = 0, Gzr = 0, Gzz = 0, Gtt = 0;  // m_j-weighted: energy equation
+  double Zrr = 0, Zrz = 0, Zzr = 0, Zzz = 0;           // correction moments (continuum.cpp)
+  double Rrr = 0, Rrz = 0, Rzr = 0, Rzz = 0, Nt = 0;
+  double Urr = 0, Urz = 0, Utt = 0;  // radial sums' response to a uniform stress
+};
+
+struct RingConst {
+  double h, alpha, beta, eps_h2, ih2, wnorm;
+  const double* tab;
+  const double *UR, *UZ, *M, *RHO, *IRHO, *CS, *SRR, *SZZ, *SRZ, *STT;
+};
+
+template <bool Far, bool Viscous, bool Correct, bool AxisFix>
+void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, int begin, int end, RingSums& out) {
+  const double h = C.h, alpha = C.alpha, beta = C.beta, eps_h2 = C.eps_h2, ih2 = C.ih2, wnorm = C.wnorm;
+  const double uri = C.UR[i], uzi = C.UZ[i], rhoi = C.RHO[i], ci = C.CS[i];
+  const double si_rr = C.SRR[i], si_zz = C.SZZ[i], si_rz = C.SRZ[i];
+  const double *UR = C.UR, *UZ = C.UZ, *M = C.M, *RHO = C.RHO, *IRHO = C.IRHO, *CS = C.CS, *SRR = C.SRR,
+               *SZZ = C.SZZ, *SRZ = C.SRZ, *STT = C.STT;
+  const int* js = sc.js;
+  const double *DR = sc.dr, *DZ = sc.dz, *D2 = sc.d2, *WT = sc.wt;
+  constexpr int W = pairs::kPad;
+  alignas(64) double ar[W]{}, az[W]{}, evis[W]{}, mumax[W]{};
+  alignas(64) double Lrr[W]{}, Lrz[W]{}, Lzr[W]{}, Lzz[W]{}, Ltt[W]{};
+  alignas(64) double Grr[W]{}, Grz[W]{}, Gzr[W]{}, Gzz[W]{}, Gtt[W]{};
+  alignas(64) double Zrr[W]{}, Zrz[W]{}, Zzr[W]{}, Zzz[W]{};
+  alignas(64) double Rrr[W]{}, Rrz[W]{}, Rzr[W]{}, Rzz[W]{}, Nt[W]{};
+  alignas(64) double Urr[W]{}, Urz[W]{}, Utt[W]{};
+  for (int kb = begin; kb < end; kb += W) {
+#pragma omp simd
+  for (int l = 0; l < W; ++l) {
+    const int k = kb + l;
+    const int j = js[k];
+    const double dr = DR[k], dz = DZ[k], d2 = D2[k];
+    const double rj = ri - dr;
+    const double x = 2.0 * ri * rj * ih2;
+    const Bessel3 b3 = Far ? bessel_far(x) : bessel_near(C.tab, x);
+    const double wt = WT[k];
+    const double w = exp_neg(-d2 * ih2) * b3.i0 * wnorm * wt;
+    const double g = 2.0 * w * ih2;
+    const double q1 = b3.q1, qp = 0.5 * (1.0 + b3.q2), qm = 0.5 * (1.0 - b3.q2);
+    const double a = ri - rj * q1;  // a_ij
+    const double b = ri * q1 - rj;  // b_ij
+    const double urj = UR[j];
+    const double uzij = uzi - UZ[j];
+    const double gm = g * M[j];
+    double pi_ij = 0.0;
+    const double vd = (uri - urj) * dr + uzij * dz;
+    if (Viscous) {
+      const double mu = h * vd / (d2 + eps_h2);
+      const double cbar = 0.5 * (ci + CS[j]);
+      const double rhobar = 0.5 * (rhoi + RHO[j]);
+      const bool approach = vd < 0.0;
+      const double pi_any = (-alpha * cbar * mu + beta * mu * mu) / rhobar;  // unconditional: a select
+      pi_ij = approach ? pi_any : 0.0;
+      mumax[l] = max_of(mumax[l], approach ? -mu * wt : 0.0);  // padding: wt = 0
+    }
+    const double sj_rr = SRR[j], sj_zz = SZZ[j], sj_rz = SRZ[j], sj_tt = STT[j];
+    ar[l] += gm * (si_rr * a + si_rz * dz + sj_rr * (ri * qp - rj * q1) + sj_tt * ri * qm + sj_rz * dz * q1 +
+                pi_ij * a);
+    if (AxisFix) {
+      Urr[l] += gm * (a + ri * qp - rj * q1);
+      Urz[l] += gm * dz * (1.0 + q1);
+      Utt[l] += gm * ri * qm;
+    }
+    az[l] += gm * (si_rz * a + sj_rz * b + (si_zz + sj_zz + pi_ij) * dz);
+    const double Brr = uri * a - urj * (ri * q1 - rj * qp);
+    const double Brz = dz * (uri - urj * q1);
+    const double Bzr = uzij * a;
+    const double Bzz = uzij * dz;
+    const double Btt = urj * rj * qm;
+    const double gv = gm * IRHO[j];
+    Lrr[l] += gv * Brr; Lrz[l] += gv * Brz; Lzr[l] += gv * Bzr; Lzz[l] += gv * Bzz; Ltt[l] += gv * Btt;
+    Grr[l] += gm * Brr; Grz[l] += gm * Brz; Gzr[l] += gm * Bzr; Gzz[l] += gm * Bzz; Gtt[l] += gm * Btt;
+    if (Correct) {
+      Zrr[l] += gv * dr * a; Zrz[l] += gv * dr * dz; Zzr[l] += gv * dz * a; Zzz[l] += gv * dz * dz;
+      Rrr[l] += gv * (ri * a - rj * (ri * q1 - rj * qp)); Rrz[l] += gv * dz * (ri - rj * q1);
+      Rzr[l] += gv * dz * (ri * q1 - rj * qp);            Rzz[l] += gv * dz * dz * q1;
+      Nt[l] += gv * rj * rj * qm;
+    }
+    if (Viscous) evis[l] += gm * pi_ij * (uri * a - urj * b + uzij * dz);
+  }
+  }
+  // Lanes summed in a fixed order: the same sums on every instruction set.
+  auto sum = [](const double* v) {
+    double t = 0.0;
+    for (int l = 0; l < W; ++l) t += v[l];
+    return t;
+  };
+  for (int l = 0; l < W; ++l) out.mumax = max_of(out.mumax, mumax[l]);
+  out.ar += sum(ar); out.az += sum(az); out.evis += sum(evis);
+  out.Lrr += sum(Lrr); out.Lrz += sum(Lrz); out.Lzr += sum(Lzr); out.Lzz += sum(Lzz); out.Ltt += sum(Ltt);
+  out.Grr += sum(Grr); out.Grz += sum(Grz); out.Gzr += sum(Gzr); out.Gzz += sum(Gzz); out.Gtt += sum(Gtt);
+  if (Correct) {
+    out.Zrr += sum(Zrr); out.Zrz += sum(Zrz); out.Zzr += sum(Zzr); out.Zzz += sum(Zzz);
+    out.Rrr += sum(Rrr); out.Rrz += sum(Rrz); out.Rzr += sum(Rzr); out.Rzz += sum(Rzz); out.Nt += sum(Nt);
+  }
+  if (AxisFix) { out.Urr += sum(Urr); out.Urz += sum(Urz); out.Utt += sum(Utt); }
+}
+
 template <bool Viscous, bool Correct, bool AxisFix>
 void ring_loop(const pairs::RingIn& in, const pairs::RatesOut& out) {
-  const double h = in.h, alpha = in.alpha, beta = in.beta;
-  const double eps_h2 = 0.01 * h * h, ih2 = 1.0 / (h * h);
+  const double h = in.h;
   const double rc = in.cutoff * h, rc2 = rc * rc;
-  const double wnorm = 1.0 / (M_PI * std::sqrt(M_PI) * h * h * h);
   const double axis_reach = in.cutoff * h;
-  const double* tab = in.bessel;
-  const double *R = in.r, *Z = in.z, *UR = in.ur, *UZ = in.uz, *M = in.m, *RHO = in.rho, *IRHO = in.irho,
-               *CS = in.cs, *SRR = in.srr, *SZZ = in.szz, *SRZ = in.srz, *STT = in.stt;
+  const RingConst C{h, in.alpha, in.beta, 0.01 * h * h, 1.0 / (h * h), 1.0 / (M_PI * std::sqrt(M_PI) * h * h * h),
+                    in.bessel, in.ur, in.uz, in.m, in.rho, in.irho, in.cs, in.srr, in.szz, in.srz, in.stt};
+  const double *R = in.r, *Z = in.z;
 #pragma omp parallel
   {
     const Scratch sc = thread_scratch(in.scratch, in.scratch_stride);
 #pragma omp for schedule(dynamic, 256)
     for (int i = 0; i < in.n; ++i) {
-      const double ri = R[i], zi = Z[i], uri = UR[i], uzi = UZ[i], rhoi = RHO[i], ci = CS[i];
-      const double si_rr = SRR[i], si_zz = SZZ[i], si_rz = SRZ[i], si_tt = STT[i];
-      const int m = compact(in.index, in.offset[i], in.offset[i + 1], R, Z, ri, zi, rc2, sc.js, sc.dr,
-                            sc.dz, sc.d2);
-      const int* js = sc.js;
-      const double *DR = sc.dr, *DZ = sc.dz, *D2 = sc.d2;
-      double ar = 0, az = 0, evis = 0, mumax = 0;
-      double Lrr = 0, Lrz = 0, Lzr = 0, Lzz = 0, Ltt = 0;  // V_j-weighted: velocity gradient
-      double Grr = 0, Grz = 0, Gzr = 0, Gzz = 0, Gtt = 0;  // m_j-weighted: energy equation
-      double Zrr = 0, Zrz = 0, Zzr = 0, Zzz = 0;           // correction moments (continuum.cpp)
-      double Rrr = 0, Rrz = 0, Rzr = 0, Rzz = 0, Nt = 0;
-      double Urr = 0, Urz = 0, Utt = 0;  // radial sums' response to a uniform stress
-#pragma omp simd reduction(+ : ar, az, evis, Lrr, Lrz, Lzr, Lzz, Ltt, Grr, Grz, Gzr, Gzz, Gtt, Zrr, Zrz, Zzr, \
-                               Zzz, Rrr, Rrz, Rzr, Rzz, Nt, Urr, Urz, Utt) reduction(max : mumax)
-      for (int k = 0; k < m; ++k) {
-        const int j = js[k];
-        const double dr = DR[k], dz = DZ[k], d2 = D2[k];
-        const double rj = ri - dr;
-        const Bessel3 b3 = bessel_scaled(tab, 2.0 * ri * rj * ih2);
-        const double w = exp_neg(-d2 * ih2) * b3.i0 * wnorm;
-        const double g = 2.0 * w * ih2;
-        const double q1 = b3.q1, qp = 0.5 * (1.0 + b3.q2), qm = 0.5 * (1.0 - b3.q2);
-        const double a = ri - rj * q1;  // a_ij
-        const double b = ri * q1 - rj;  // b_ij
-        const double urj = UR[j];
-        const double uzij = uzi - UZ[j];
-        const double mj = M[j];
-        const double gm = g * mj;
-        double pi_ij = 0.0;
-        const double vd = (uri - urj) * dr + uzij * dz;
-        if (Viscous) {
-          const double mu = h * vd / (d2 + eps_h2);
-          const double cbar = 0.5 * (ci + CS[j]);
-          const double rhobar = 0.5 * (rhoi + RHO[j]);
-          const bool approach = vd < 0.0;
-          pi_ij = approach ? (-alpha * cbar * mu + beta * mu * mu) / rhobar : 0.0;
-          mumax = max_of(mumax, approach ? -mu : 0.0);
-        }
-        const double sj_rr = SRR[j], sj_zz = SZZ[j], sj_rz = SRZ[j], sj_tt = STT[j];
-        ar += gm * (si_rr * a + si_rz * dz + sj_rr * (ri * qp - rj * q1) + sj_tt * ri * qm + sj_rz * dz * q1 +
-                    pi_ij * a);
-        if (AxisFix) {
-          Urr += gm * (a + ri * qp - rj * q1);
-          Urz += gm * dz * (1.0 + q1);
-          Utt += gm * ri * qm;
-        }
-        az += gm * (si_rz * a + sj_rz * b + (si_zz + sj_zz + pi_ij) * dz);
-        const double Brr = uri * a - urj * (ri * q1 - rj * qp);
-        const double Brz = dz * (uri - urj * q1);
-        const double Bzr = uzij * a;
-        const double Bzz = uzij * dz;
-        const double Btt = urj * rj * qm;
-        const double gv = gm * IRHO[j];
-        Lrr += gv * Brr; Lrz += gv * Brz; Lzr += gv * Bzr; Lzz += gv * Bzz; Ltt += gv * Btt;
-        Grr += gm * Brr; Grz += gm * Brz; Gzr += gm * Bzr; Gzz += gm * Bzz; Gtt += gm * Btt;
-        if (Correct) {
-          Zrr += gv * dr * a; Zrz += gv * dr * dz; Zzr += gv * dz * a; Zzz += gv * dz * dz;
-          Rrr += gv * (ri * a - rj * (ri * q1 - rj * qp)); Rrz += gv * dz * (ri - rj * q1);
-          Rzr += gv * dz * (ri * q1 - rj * qp);            Rzz += gv * dz * dz * q1;
-          Nt += gv * rj * rj * qm;
-        }
-        if (Viscous) evis += gm * pi_ij * (uri * a - urj * b + uzij * dz);
-      }
+      const double ri = R[i];
+      // x = 2 r_i r_j/h² < 32 ⇔ r_j < 16 h²/r_i (r_i ≤ 0: every pair is near).
+      const double split = ri > 0.0 ? 0.5 * kNearMax * h * h / ri : 1e300;
+      int n_near = 0, n_far = 0;
+      compact(in.index, in.offset[i], in.offset[i + 1], R, Z, ri, Z[i], rc2, split, sc, n_near, n_far);
+      RingSums S;
+      ring_row<false, Viscous, Correct, AxisFix>(C, i, ri, sc, 0, n_near, S);
+      ring_row<true, Viscous, Correct, AxisFix>(C, i, ri, sc, sc.row - n_far, sc.row, S);
+      const double si_rr = in.srr[i], si_zz = in.szz[i], si_rz = in.srz[i], si_tt = in.stt[i];
       if (Correct) {
-        solve2(Lrr, Lrz, Rrr, Rrz, Rzr, Rzz);
-        solve2(Lzr, Lzz, Zrr, Zrz, Zzr, Zzz);
-        if (Nt > 0.05) Ltt /= Nt;
+        solve2(S.Lrr, S.Lrz, S.Rrr, S.Rrz, S.Rzr, S.Rzz);
+        solve2(S.Lzr, S.Lzz, S.Zrr, S.Zrz, S.Zzr, S.Zzz);
+        if (S.Nt > 0.05) S.Ltt /= S.Nt;
       }
       double de_fix = 0.0;
       if (AxisFix) {
         double w = 2.0 - ri / axis_reach;
         w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
-        const double fix = -w * (si_rr * Urr + si_rz * Urz + si_tt * Utt);
-        ar += fix;
-        de_fix = -uri * fix;  // the correction's work goes to (or comes from) internal energy
+        const double fix = -w * (si_rr * S.Urr + si_rz * S.Urz + si_tt * S.Utt);
+        S.ar += fix;
+        de_fix = -in.ur[i] * fix;  // the correction's work goes to (or comes from) internal energy
       }
-      out.ar[i] = ar;
-      out.az[i] = az;
-      out.drho[i] = -rhoi * (Lrr + Lzz + Ltt);
-      out.de[i] = in.energy ? -(si_rr * Grr + si_rz * (Grz + Gzr) + si_zz * Gzz + si_tt * Gtt) - 0.5 * evis + de_fix
+      out.ar[i] = S.ar;
+      out.az[i] = S.az;
+      out.drho[i] = -in.rho[i] * (S.Lrr + S.Lzz + S.Ltt);
+      out.de[i] = in.energy ? -(si_rr * S.Grr + si_rz * (S.Grz + S.Gzr) + si_zz * S.Gzz + si_tt * S.Gtt) -
+                                  0.5 * S.evis + de_fix
                             : 0.0;
-      out.Drr[i] = Lrr;
-      out.Dzz[i] = Lzz;
-      out.Drz[i] = 0.5 * (Lrz + Lzr);
-      out.Dtt[i] = Ltt;
-      out.spin[i] = 0.5 * (Lrz - Lzr);
-      out.mu_max[i] = mumax;
+      out.Drr[i] = S.Lrr;
+      out.Dzz[i] = S.Lzz;
+      out.Drz[i] = 0.5 * (S.Lrz + S.Lzr);
+      out.Dtt[i] = S.Ltt;
+      out.spin[i] = 0.5 * (S.Lrz - S.Lzr);
+      out.mu_max[i] = S.mumax;
     }
   }
 }
