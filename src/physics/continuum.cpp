@@ -222,6 +222,7 @@ namespace {
 // step to step (one per calling thread) so that nothing is allocated per step.
 struct PairWorkspace {
   std::vector<double> r, z, ur, uz, m, rho, irho, cs, srr, szz, srz, stt;
+  std::vector<double> ieta, area, rt;  // area-weighted formulation only
   std::vector<double> ar, az, drho, de, Drr, Dzz, Drz, Dtt, spin, mu_max;
   std::vector<double> scratch;
 
@@ -295,13 +296,66 @@ void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
   w.store(ps);
 }
 
+// The area-weighted formulation (continuum_area.cpp): s = σ/ρ, 1/η with η = 2π r̃ ρ, A = m/η, r̃.
+void area_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
+  PairWorkspace& w = workspace();
+  const int n = int(ps.size());
+  for (auto* v : {&w.r, &w.z, &w.ur, &w.uz, &w.m, &w.rho, &w.cs, &w.srr, &w.szz, &w.srz, &w.stt, &w.ieta, &w.area,
+                  &w.rt})
+    v->resize(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    w.r[i] = ps.x[i][0]; w.z[i] = ps.x[i][1]; w.ur[i] = ps.v[i][0]; w.uz[i] = ps.v[i][1];
+    w.m[i] = ps.m[i]; w.rho[i] = ps.rho[i]; w.cs[i] = ps.cs[i];
+    const double rt = std::max(ps.x[i][0], 0.25 * ps.spacing[i]);
+    const double ieta = 1.0 / (2.0 * M_PI * rt * ps.rho[i]);
+    const double irho = 1.0 / ps.rho[i];
+    const Sym4& S = ps.S[i];
+    w.srr[i] = (ps.p[i] - S.rr) * irho; w.szz[i] = (ps.p[i] - S.zz) * irho;
+    w.srz[i] = -S.rz * irho;            w.stt[i] = (ps.p[i] - S.tt) * irho;
+    w.ieta[i] = ieta; w.area[i] = ps.m[i] * ieta; w.rt[i] = rt;
+  }
+  pairs::AreaIn in;
+  in.n = n;
+  in.offset = nl.offset.data();
+  in.index = nl.index.data();
+  in.r = w.r.data(); in.z = w.z.data(); in.ur = w.ur.data(); in.uz = w.uz.data(); in.m = w.m.data();
+  in.rho = w.rho.data(); in.cs = w.cs.data();
+  in.srr = w.srr.data(); in.szz = w.szz.data(); in.srz = w.srz.data(); in.stt = w.stt.data();
+  in.ieta = w.ieta.data(); in.area = w.area.data(); in.rt = w.rt.data();
+  in.h = prm.h; in.alpha = prm.alpha; in.beta = prm.beta;
+  in.energy = prm.energy;
+  in.correct = prm.correct_gradient;
+  in.wendland = prm.kernel == KernelType::wendland_c2;
+  in.scratch_stride = w.make_scratch(nl, n);
+  in.scratch = w.scratch.data();
+  const pairs::RatesOut out = w.outputs(n);
+  switch (active_isa()) {
+    case Isa::x86_64_v4: isa_x86_64_v4::area_rates(in, out); break;
+    case Isa::x86_64_v3: isa_x86_64_v3::area_rates(in, out); break;
+    default: isa_portable::area_rates(in, out); break;
+  }
+  w.store(ps);
+}
+
 }  // namespace
 
 void continuum_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
   if (area_weighted(prm))
-    area_weighted_rates(ps, nl, prm);
+    area_rates(ps, nl, prm);
   else if (prm.geometry == Geometry::axisymmetric)
     ring_rates(ps, nl, prm);
+  else if (prm.kernel == KernelType::wendland_c2)
+    plane_rates<WendlandC2_2D>(ps, nl, prm);
+  else
+    plane_rates<CubicSpline2D>(ps, nl, prm);
+}
+
+void continuum_rates_reference(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
+  if (area_weighted(prm))
+    area_weighted_rates(ps, nl, prm);
+  else if (prm.geometry == Geometry::axisymmetric)
+    rates_loop(ps, nl, prm, GaussianRing{prm.h, prm.cutoff});
   else if (prm.kernel == KernelType::wendland_c2)
     plane_rates<WendlandC2_2D>(ps, nl, prm);
   else

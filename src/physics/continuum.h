@@ -52,7 +52,14 @@ struct ContinuumParams {
 
 // Evaluates the rates of every particle from the neighbour list (which holds, for the ring
 // kernel, each particle itself). Overwrites dv, drho, de, D, spin, mu_max.
+// The rates (dv/dt, dρ/dt, de/dt, D, spin, μ_max) of every particle. Axisymmetric scenes run the
+// vectorised loops of pair_kernels.h on the active instruction set; plane strain the generic
+// loop below.
 void continuum_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm);
+// The same rates from the plain scalar loops (rates_loop here, area_weighted_rates in
+// continuum_area.cpp): the readable statement of the equations, and the reference the
+// vectorised loops are tested against (tests/unit/pair_kernels_test.cpp).
+void continuum_rates_reference(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm);
 
 // Summation density ρ_i = Σ_j m_j W_ij (the kernel's consistency check, and Eq. 13's masses).
 void summation_density(const ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm,

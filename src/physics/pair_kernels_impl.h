@@ -149,16 +149,17 @@ inline void pad(const Scratch& sc, int at, int& count, int step) {
 // Compacts row i into the pairs within reach (d² < rc2), with dr, dz, d²: those with r_j below
 // `split_r` from the front of the scratch (count returned in n_near), the others from the back
 // (n_far), each padded to whole vectors, so that each kind is summed by its own loop (ring
-// kernel: the near Bessel table or the far series; split_r = +inf keeps all at the front).
+// kernel: the near Bessel table or the far series; split_r = ±inf keeps all at the front or
+// back). The neighbour `skip` is left out (the area-weighted sums exclude j = i).
 inline void compact(const int* idx, int begin, int end, const double* r, const double* z, double ri, double zi,
-                    double rc2, double split_r, const Scratch& sc, int& n_near, int& n_far) {
+                    double rc2, double split_r, const Scratch& sc, int& n_near, int& n_far, int skip = -1) {
   int a = 0, b = sc.row;
   for (int k = begin; k < end; ++k) {
     const int j = idx[k];
     const double rj = r[j];
     const double u = ri - rj, v = zi - z[j];
     const double q = u * u + v * v;
-    if (q < rc2) {
+    if (q < rc2 && j != skip) {
       const int at = rj < split_r ? a++ : --b;
       sc.js[at] = j;
       sc.dr[at] = u;
@@ -338,6 +339,186 @@ void ring_loop(const pairs::RingIn& in, const pairs::RatesOut& out) {
   }
 }
 
+// ---- the area-weighted formulation (continuum_area.cpp has the equations and their reasons) ----
+
+// g = −W'(d)/d of the 2D kernel at d = sqrt(d2) < 2h (the compacted pairs are within reach).
+template <bool Wendland>
+inline double grad_factor(double d2, double ih, double gnorm) {
+  const double q = std::sqrt(d2) * ih;
+  if (Wendland) {
+    const double u = 1.0 - 0.5 * q;
+    return gnorm * 5.0 * u * u * u;  // gnorm = σ/h⁴ with σ = 7/(4π)
+  }
+  const double u = 2.0 - q;
+  const double inner = 3.0 - 2.25 * q;
+  const double outer = 0.75 * u * u / (q > 1.0 ? q : 1.0);
+  return gnorm * (q < 1.0 ? inner : outer);  // gnorm = 10/(7π h⁴)
+}
+
+struct AreaConst {
+  double h, ih, gnorm, alpha, beta, eps_h2;
+  const double *R, *Z, *UR, *UZ, *M, *RHO, *CS, *SRR, *SZZ, *SRZ, *STT, *IETA, *AREA, *RT;
+};
+
+struct AreaSums {
+  double ar = 0, az = 0, evis = 0, mumax = 0;
+  double Lrr = 0, Lrz = 0, Lzr = 0, Lzz = 0;
+  double Mrr = 0, Mrz = 0, Mzz = 0;
+  double G = 0, Sr = 0;
+};
+
+// The sums of particle i over its compacted pairs [begin, end): the neighbours themselves
+// (Image = false, dr = r_i − r_j) or their images at (−r_j, z_j) (Image = true, dr = r_i + r_j).
+template <bool Image, bool Wendland, bool Viscous, bool Correct>
+void area_row(const AreaConst& C, int i, const Scratch& sc, int begin, int end, AreaSums& out) {
+  constexpr int W = pairs::kPad;
+  const double h = C.h, ih = C.ih, gnorm = C.gnorm, alpha = C.alpha, beta = C.beta, eps_h2 = C.eps_h2;
+  const double uri = C.UR[i], uzi = C.UZ[i], rhoi = C.RHO[i], ci = C.CS[i], rti = C.RT[i];
+  const double li_rr = C.SRR[i], li_zz = C.SZZ[i], li_rz = C.SRZ[i], li_ieta = C.IETA[i];
+  const double *UR = C.UR, *UZ = C.UZ, *M = C.M, *RHO = C.RHO, *CS = C.CS, *SRR = C.SRR, *SZZ = C.SZZ,
+               *SRZ = C.SRZ, *IETA = C.IETA, *AREA = C.AREA, *RT = C.RT;
+  const int* js = sc.js;
+  const double *DR = sc.dr, *DZ = sc.dz, *D2 = sc.d2, *WT = sc.wt;
+  alignas(64) double ar[W]{}, az[W]{}, evis[W]{}, mumax[W]{};
+  alignas(64) double Lrr[W]{}, Lrz[W]{}, Lzr[W]{}, Lzz[W]{};
+  alignas(64) double Mrr[W]{}, Mrz[W]{}, Mzz[W]{}, G[W]{}, Sr[W]{};
+  for (int kb = begin; kb < end; kb += W) {
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      const int k = kb + l;
+      const int j = js[k];
+      const double dr = DR[k], dz = DZ[k], d2 = D2[k], wt = WT[k];
+      const double g = grad_factor<Wendland>(d2, ih, gnorm) * wt;
+      const double gm = g * M[j], ga = g * AREA[j];
+      const double urj = UR[j], uzj = UZ[j];
+      const double lj_ieta = IETA[j];
+      const double ai_rr = li_rr * lj_ieta, ai_zz = li_zz * lj_ieta, ai_rz = li_rz * lj_ieta;
+      const double aj_rr = SRR[j] * li_ieta, aj_zz = SZZ[j] * li_ieta, aj_rz = SRZ[j] * li_ieta;
+      // Relative velocity: (v_r,i − v_r,j, v_z,ij); against an image (v_r,i + v_r,j, v_z,ij).
+      const double ur = Image ? uri + urj : uri - urj, uz = uzi - uzj;
+      double pi_ij = 0.0;
+      if (Viscous) {
+        const double vd = ur * dr + uz * dz;
+        const double mu = h * vd / (d2 + eps_h2);
+        const double cbar = 0.5 * (ci + CS[j]);
+        const double rhobar = 0.5 * (rhoi + RHO[j]);
+        const double pi_any = (-alpha * cbar * mu + beta * mu * mu) / rhobar / (M_PI * (rti + RT[j]));
+        const bool approach = vd < 0.0;
+        pi_ij = approach ? pi_any : 0.0;
+        mumax[l] = max_of(mumax[l], approach ? -mu * wt : 0.0);  // padding: wt = 0
+      }
+      if (Image) {
+        // Radial momentum only: (−m_j) g (s_i/(−η_j) + s̃_j/η_i) · d', and the viscosity in r.
+        ar[l] += gm * ((ai_rr - aj_rr) * dr + (ai_rz + aj_rz) * dz) + gm * pi_ij * dr;
+        if (Viscous) evis[l] += gm * pi_ij * ur * dr;
+        G[l] += gm * dr;
+      } else {
+        const double trz = ai_rz + aj_rz;
+        ar[l] += gm * ((ai_rr + aj_rr + pi_ij) * dr + trz * dz);
+        az[l] += gm * (trz * dr + (ai_zz + aj_zz + pi_ij) * dz);
+        if (Viscous) evis[l] += gm * pi_ij * (ur * dr + uz * dz);
+        G[l] -= gm * dr;
+      }
+      Lrr[l] += ga * ur * dr; Lrz[l] += ga * ur * dz;
+      Lzr[l] += ga * uz * dr; Lzz[l] += ga * uz * dz;
+      if (Correct) { Mrr[l] += ga * dr * dr; Mrz[l] += ga * dr * dz; Mzz[l] += ga * dz * dz; }
+      Sr[l] += ga * dr;
+    }
+  }
+  auto sum = [](const double* v) {
+    double t = 0.0;
+    for (int l = 0; l < W; ++l) t += v[l];
+    return t;
+  };
+  for (int l = 0; l < W; ++l) out.mumax = max_of(out.mumax, mumax[l]);
+  out.ar += sum(ar); out.az += sum(az); out.evis += sum(evis);
+  out.Lrr += sum(Lrr); out.Lrz += sum(Lrz); out.Lzr += sum(Lzr); out.Lzz += sum(Lzz);
+  if (Correct) { out.Mrr += sum(Mrr); out.Mrz += sum(Mrz); out.Mzz += sum(Mzz); }
+  out.G += sum(G); out.Sr += sum(Sr);
+}
+
+// Compacts the images of row i's neighbours within reach: (r_i + r_j)² + dz² < rc2 (the
+// neighbour j = i included), into the scratch's front, padded; returns their count.
+inline int compact_images(const int* idx, int begin, int end, const double* r, const double* z, double ri,
+                          double zi, double rc2, const Scratch& sc) {
+  int a = 0;
+  for (int k = begin; k < end; ++k) {
+    const int j = idx[k];
+    const double u = ri + r[j], v = zi - z[j];
+    const double q = u * u + v * v;
+    if (q < rc2) {
+      sc.js[a] = j;
+      sc.dr[a] = u;
+      sc.dz[a] = v;
+      sc.d2[a] = q;
+      sc.wt[a] = 1.0;
+      ++a;
+    }
+  }
+  pad(sc, 0, a, 1);
+  return a;
+}
+
+template <bool Wendland, bool Viscous, bool Correct>
+void area_loop(const pairs::AreaIn& in, const pairs::RatesOut& out) {
+  const double h = in.h, rc2 = 4.0 * h * h;
+  const double gnorm = Wendland ? 7.0 / (4.0 * M_PI * h * h * h * h) : 10.0 / (7.0 * M_PI * h * h * h * h);
+  const AreaConst C{h, 1.0 / h, gnorm, in.alpha, in.beta, 0.01 * h * h, in.r, in.z, in.ur, in.uz, in.m, in.rho,
+                    in.cs, in.srr, in.szz, in.srz, in.stt, in.ieta, in.area, in.rt};
+#pragma omp parallel
+  {
+    const Scratch sc = thread_scratch(in.scratch, in.scratch_stride);
+#pragma omp for schedule(dynamic, 256)
+    for (int i = 0; i < in.n; ++i) {
+      const double ri = in.r[i], zi = in.z[i];
+      const int b0 = in.offset[i], b1 = in.offset[i + 1];
+      AreaSums S;
+      // The neighbours (all in the back sub-row: split_r = −inf), j = i excluded (d = 0).
+      int n_near = 0, n_far = 0;
+      compact(in.index, b0, b1, in.r, in.z, ri, zi, rc2, -1e300, sc, n_near, n_far, i);
+      area_row<false, Wendland, Viscous, Correct>(C, i, sc, sc.row - n_far, sc.row, S);
+      // The images, only within reach of the axis (their distance is at least r_i).
+      if (ri * ri < rc2) {
+        const int n_img = compact_images(in.index, b0, b1, in.r, in.z, ri, zi, rc2, sc);
+        area_row<true, Wendland, Viscous, Correct>(C, i, sc, 0, n_img, S);
+      }
+      // The raw sums for the energy equation (dual to the pair forces).
+      const double Err = S.Lrr, Erz = S.Lrz, Ezr = S.Lzr, Ezz = S.Lzz;
+      if (Correct) {
+        const double det = S.Mrr * S.Mzz - S.Mrz * S.Mrz, tr = 0.5 * (S.Mrr + S.Mzz);
+        if (tr > 0.0 && det > 0.05 * tr * tr) {
+          auto apply = [&](double& lr, double& lz) {
+            const double a = (lr * S.Mzz - lz * S.Mrz) / det, b = (lz * S.Mrr - lr * S.Mrz) / det;
+            lr = a;
+            lz = b;
+          };
+          apply(S.Lrr, S.Lrz);
+          apply(S.Lzr, S.Lzz);
+        }
+      }
+      // Hoop factor κ = (G + η_i S_r)/η_i (difference form; continuum_area.cpp says why).
+      const double rti = in.rt[i], ieta = in.ieta[i], uri = in.ur[i];
+      const bool off_axis = ri >= rti;
+      const double kappa = S.G * ieta + S.Sr;
+      const double Ltt_raw = off_axis ? uri * kappa : Err;
+      double Ltt = off_axis ? uri * kappa : S.Lrr;
+      if (Correct && off_axis && S.Mrr > 0.25) Ltt /= S.Mrr;  // a free surface has M_rr ≈ 0.5
+      const double li_rr = in.srr[i], li_zz = in.szz[i], li_rz = in.srz[i], li_tt = in.stt[i];
+      out.ar[i] = S.ar + li_tt * kappa;
+      out.az[i] = S.az;
+      out.drho[i] = -in.rho[i] * (S.Lrr + S.Lzz + Ltt);
+      out.de[i] = in.energy ? -(li_rr * Err + li_rz * (Erz + Ezr) + li_zz * Ezz + li_tt * Ltt_raw) - 0.5 * S.evis
+                            : 0.0;
+      out.Drr[i] = S.Lrr;
+      out.Dzz[i] = S.Lzz;
+      out.Drz[i] = 0.5 * (S.Lrz + S.Lzr);
+      out.Dtt[i] = Ltt;
+      out.spin[i] = 0.5 * (S.Lrz - S.Lzr);
+      out.mu_max[i] = S.mumax;
+    }
+  }
+}
+
 }  // namespace
 
 void ring_rates(const pairs::RingIn& in, const pairs::RatesOut& out) {
@@ -355,6 +536,20 @@ void ring_rates(const pairs::RingIn& in, const pairs::RatesOut& out) {
   }
 }
 
-void area_rates(const pairs::AreaIn&, const pairs::RatesOut&) {}
+void area_rates(const pairs::AreaIn& in, const pairs::RatesOut& out) {
+  const bool v = in.alpha > 0.0 || in.beta > 0.0;
+  const int key = (in.wendland ? 4 : 0) + (v ? 2 : 0) + (in.correct ? 1 : 0);
+  switch (key) {
+    case 0: area_loop<false, false, false>(in, out); break;
+    case 1: area_loop<false, false, true>(in, out); break;
+    case 2: area_loop<false, true, false>(in, out); break;
+    case 3: area_loop<false, true, true>(in, out); break;
+    case 4: area_loop<true, false, false>(in, out); break;
+    case 5: area_loop<true, false, true>(in, out); break;
+    case 6: area_loop<true, true, false>(in, out); break;
+    default: area_loop<true, true, true>(in, out); break;
+  }
+}
+
 
 }  // namespace csph::CSPH_ISA_NS
