@@ -153,20 +153,21 @@ inline void pad(const Scratch& sc, int at, int& count, int step) {
 // back). The neighbour `skip` is left out (the area-weighted sums exclude j = i).
 inline void compact(const int* idx, int begin, int end, const double* r, const double* z, double ri, double zi,
                     double rc2, double split_r, const Scratch& sc, int& n_near, int& n_far, int skip = -1) {
+  // Branch-free: every candidate is written at both ends and the counters advance by whether it
+  // is kept (a list with a skin keeps a hard-to-predict ~60 % of its candidates).
   int a = 0, b = sc.row;
   for (int k = begin; k < end; ++k) {
     const int j = idx[k];
     const double rj = r[j];
     const double u = ri - rj, v = zi - z[j];
     const double q = u * u + v * v;
-    if (q < rc2 && j != skip) {
-      const int at = rj < split_r ? a++ : --b;
-      sc.js[at] = j;
-      sc.dr[at] = u;
-      sc.dz[at] = v;
-      sc.d2[at] = q;
-      sc.wt[at] = 1.0;
-    }
+    const int keep = (q < rc2) & (j != skip);
+    const int near = keep & (rj < split_r);
+    const int far = keep - near;
+    sc.js[a] = j; sc.dr[a] = u; sc.dz[a] = v; sc.d2[a] = q; sc.wt[a] = 1.0;
+    sc.js[b - 1] = j; sc.dr[b - 1] = u; sc.dz[b - 1] = v; sc.d2[b - 1] = q; sc.wt[b - 1] = 1.0;
+    a += near;
+    b -= far;
   }
   n_near = a;
   n_far = sc.row - b;
@@ -446,14 +447,8 @@ inline int compact_images(const int* idx, int begin, int end, const double* r, c
     const int j = idx[k];
     const double u = ri + r[j], v = zi - z[j];
     const double q = u * u + v * v;
-    if (q < rc2) {
-      sc.js[a] = j;
-      sc.dr[a] = u;
-      sc.dz[a] = v;
-      sc.d2[a] = q;
-      sc.wt[a] = 1.0;
-      ++a;
-    }
+    sc.js[a] = j; sc.dr[a] = u; sc.dz[a] = v; sc.d2[a] = q; sc.wt[a] = 1.0;
+    a += q < rc2;  // branch-free, as compact()
   }
   pad(sc, 0, a, 1);
   return a;
