@@ -22,6 +22,7 @@
 #include "io/paraview_script.h"
 #include "io/vtp.h"
 #include "physics/contact.h"
+#include "physics/pair_kernels.h"
 #include "run/checks.h"
 #include "run/perforation.h"
 #include "scene/json_reader.h"
@@ -586,6 +587,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   s["wall_seconds"] = res.wall_seconds;
   s["particle_steps_per_second"] = double(res.particles) * double(res.steps) / std::max(res.wall_seconds, 1e-12);
   s["threads"] = omp_get_max_threads();
+  s["instruction_set"] = to_string(active_isa());  // the pair loops' path (physics/pair_kernels.h)
   s["peak_memory_MB"] = double(peak_memory_kb()) / 1024.0;
   s["modules"] = sim.modules();
   s["neighbor_pairs"] = sim.neighbor_pairs();
