@@ -8,6 +8,7 @@ file(GLOB CSPH_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(csph_unit_tests main.cpp ${CSPH_UNIT_TESTS})
 target_link_libraries(csph_unit_tests PRIVATE csph_solver Catch2::Catch2 GSL::gsl)
 target_include_directories(csph_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(csph_unit_tests PRIVATE CSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # bench_test: configs/
 
 file(GLOB CSPH_CASE_TESTS CONFIGURE_DEPENDS cases/*.cpp)
 add_executable(csph_case_tests main.cpp ${CSPH_CASE_TESTS})

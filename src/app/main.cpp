@@ -23,6 +23,11 @@ int bench_modules_main(const std::string& scene_path, const std::vector<std::str
                        int threads, int repeats);
 int bench_main(const std::string& scene_path, const std::vector<std::string>& sets, long steps,
                const std::vector<int>& threads);
+int bench_roofline_main(const std::vector<std::string>& scene_paths, const std::vector<std::vector<std::string>>& sets,
+                        long steps, const std::vector<int>& threads);
+int bench_scaling_main(const std::string& scene_path, const std::vector<std::string>& sets, long max_steps,
+                       int threads, double min_particles, double max_particles, double seconds,
+                       const std::string& csv_path);
 
 int study_main(const std::string& scene_path, const std::vector<std::string>& varies,
                const std::vector<std::string>& sets, const std::string& out_dir, int jobs, bool quiet,
@@ -69,6 +74,23 @@ int main(int argc, char** argv) {
                   "Per-step cost of each optional module (plasticity, fracture, contact, artificial viscosity):\n"
                   "the scene as given against the scene with that module off (first --threads value)");
   bench->add_option("--repeats", bench_repeats, "With --modules: runs of each variant, the fastest is kept (default 2)");
+  bool bench_roofline = false, bench_scaling = false;
+  double bench_min_particles = 1e3, bench_max_particles = 1e6, bench_seconds = 3.0;
+  std::string bench_csv = "scaling.csv";
+  auto* roofline = bench->add_flag(
+      "--roofline", bench_roofline,
+      "Also pairs/s, flops/pair (src/app/bench_flops.h), GFLOP/s against the peak measured in the run (scalar and\n"
+      "widest vector FMA loops), bytes/particle and the phase split, per --threads value. Without SCENE: the rod\n"
+      "and the ball-plate with the ball on the plate (docs/performance.md)");
+  auto* scaling = bench->add_flag(
+      "--scaling", bench_scaling,
+      "Time a step and memory against the particle count: SCENE refined through resolution.h from --min-particles\n"
+      "to --max-particles in half decades, first --threads value, --steps at most a size; fitted exponents, --csv");
+  scaling->excludes(roofline);
+  bench->add_option("--min-particles", bench_min_particles, "With --scaling: the smallest size (default 1e3)");
+  bench->add_option("--max-particles", bench_max_particles, "With --scaling: the largest size (default 1e6)");
+  bench->add_option("--seconds", bench_seconds, "With --scaling: seconds of timed steps a size (default 3, at least 3 steps)");
+  bench->add_option("--csv", bench_csv, "With --scaling: the table as CSV (default scaling.csv; \"\" for none)");
 
   // --- study ---
   std::string study_scene, study_out;
@@ -160,6 +182,18 @@ int main(int argc, char** argv) {
                                        study_figure);
     if (*bench && bench_modules)
       return bench_modules_main(bench_scene, bench_sets, bench_steps, bench_threads.front(), std::max(1, bench_repeats));
+    if (*bench && bench_roofline) {
+      if (bench->count("scene")) return bench_roofline_main({bench_scene}, {bench_sets}, bench_steps, bench_threads);
+      // Both scenes; the ball placed on the plate so that contact and yielding are timed.
+      std::vector<std::string> ball_sets{"bodies.0.shape.center=[0,5.0e-3]"};
+      ball_sets.insert(ball_sets.end(), bench_sets.begin(), bench_sets.end());
+      return bench_roofline_main({"configs/rod_impact.json", "configs/ball_plate.json"}, {bench_sets, ball_sets},
+                                 bench_steps, bench_threads);
+    }
+    if (*bench && bench_scaling)
+      return bench_scaling_main(bench_scene, bench_sets, bench_steps, bench_threads.front(), bench_min_particles,
+                                bench_max_particles,
+                                bench_seconds, bench_csv);
     if (*bench) return bench_main(bench_scene, bench_sets, bench_steps, bench_threads);
   } catch (const csph::SceneError& e) {
     std::fprintf(stderr, "csph: error: %s\n", e.what());

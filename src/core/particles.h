@@ -14,6 +14,12 @@
 
 namespace csph {
 
+// Bytes a vector holds allocated (its capacity, not its size): what it costs in memory.
+template <class T>
+std::size_t capacity_bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
 struct ParticleSet {
   // --- state advanced in time ---
   std::vector<Vec2> x;          // position, m
@@ -64,6 +70,12 @@ struct ParticleSet {
   void for_each_array(F&& f) const {
     const_cast<ParticleSet*>(this)->for_each_array(
         [&f](const char* name, const auto& a) { f(name, a); });
+  }
+
+  std::size_t capacity_bytes() const {
+    std::size_t b = 0;
+    for_each_array([&b](const char*, const auto& a) { b += csph::capacity_bytes(a); });
+    return b;
   }
 
   void resize(std::size_t n) {

@@ -59,7 +59,7 @@ double asymptotic_sum(int n, double t, int terms) {
 Scaled asymptotic(double x) {
   // Fewer terms where fewer suffice: the k-th term is below |c_k| (8x)^{-k}, under 1e-13
   // relative with these counts (checked against GSL in tests/unit/bessel_test.cpp).
-  const int terms = x > 2000.0 ? 4 : x > 400.0 ? 6 : x > 120.0 ? 9 : kAsymTerms;
+  const int terms = asymptotic_terms(x);
   const double t = 0.125 / x;
   const double s0 = asymptotic_sum(0, t, terms);
   return {s0 / std::sqrt(2.0 * M_PI * x), asymptotic_sum(1, t, terms) / s0,
@@ -88,6 +88,11 @@ Scaled reference(double x) {
   if (x > kTableMax + 4.0 / kPerUnit) return asymptotic(x);
   const double i0 = series_scaled(0, x);
   return {i0, series_scaled(1, x) / i0, series_scaled(2, x) / i0};
+}
+
+int asymptotic_terms(double x) {
+  if (x < kTableMax) return 0;
+  return x > 2000.0 ? 4 : x > 400.0 ? 6 : x > 120.0 ? 9 : kAsymTerms;
 }
 
 Scaled scaled(double x) {

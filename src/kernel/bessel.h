@@ -22,4 +22,8 @@ Scaled reference(double x);
 // Fast evaluation for the pair loops.
 Scaled scaled(double x);
 
+// The branch scaled(x) takes: 0 for the table, else the number of terms of the asymptotic
+// series it sums (benchmarks count the pair loops' operations with it).
+int asymptotic_terms(double x);
+
 }  // namespace csph::bessel

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/types.h"
+#include "core/particles.h"
 
 namespace csph {
 
@@ -14,6 +14,7 @@ struct NeighborList {
   std::vector<int> offset;  // size n + 1; neighbours of i are index[offset[i] .. offset[i+1])
   std::vector<int> index;
   std::size_t pairs() const { return index.size(); }
+  std::size_t capacity_bytes() const { return csph::capacity_bytes(offset) + csph::capacity_bytes(index); }
 };
 
 struct NeighborFilter {
@@ -28,6 +29,9 @@ class CellList {
   // How far points may have moved since `build`, each (a Verlet skin): searches widen their
   // reach over the cells by twice this, distance tests use the current positions.
   void set_drift(double d) { drift_ = d; }
+  std::size_t capacity_bytes() const {
+    return csph::capacity_bytes(cell_start_) + csph::capacity_bytes(sorted_) + csph::capacity_bytes(cell_of_);
+  }
   // Every j with |x_i − x_j| < radius (and the filter), for every i.
   void neighbors(const std::vector<Vec2>& x, const std::vector<int>& body, NeighborFilter f,
                  NeighborList& out) const;

@@ -93,6 +93,14 @@ class Contact {
   double stable_dt() const { return stable_dt_; }
   int stable_dt_particle() const { return stable_dt_particle_; }
   void restore_stable_dt(double dt, int particle) { stable_dt_ = dt; stable_dt_particle_ = particle; }
+  // Memory the contact holds between evaluations (candidate list, per-particle arrays), bytes.
+  std::size_t capacity_bytes() const {
+    return cand_.capacity_bytes() + csph::capacity_bytes(near_) + csph::capacity_bytes(boundary_) +
+           csph::capacity_bytes(colour_) + csph::capacity_bytes(normal_) + csph::capacity_bytes(force_) +
+           csph::capacity_bytes(penetration_) + csph::capacity_bytes(overlap_) + csph::capacity_bytes(stiff_) +
+           csph::capacity_bytes(dashpot_) + csph::capacity_bytes(wsum_) + csph::capacity_bytes(body_force_z_) +
+           csph::capacity_bytes(E_);
+  }
 
  private:
   void find_boundaries(const ParticleSet& ps, const NeighborList& nl);

@@ -200,6 +200,23 @@ void Simulation::build_neighbors(const std::vector<Vec2>& x) {
   aug_cells_.neighbors(xa, body, filter_, aug_nl_);
 }
 
+void Simulation::rebuild_neighbors() {
+  build_neighbors(ps_.x);
+  x_at_build_ = ps_.x;
+}
+
+Simulation::MemoryUse Simulation::memory_use() const {
+  MemoryUse m;
+  m.particles = ps_.capacity_bytes() + aug_.capacity_bytes() + capacity_bytes(ghost_parent_) +
+                capacity_bytes(ghost_wall_);
+  m.neighbor_lists = nl_.capacity_bytes() + aug_nl_.capacity_bytes() + cells_.capacity_bytes() +
+                     aug_cells_.capacity_bytes() + capacity_bytes(x_at_build_);
+  if (contact_) m.contact = contact_->capacity_bytes() + capacity_bytes(contact_force_old_);
+  m.integrator = capacity_bytes(vh_) + capacity_bytes(rhoh_) + capacity_bytes(eh_) + capacity_bytes(Sh_) +
+                 capacity_bytes(v_old_);
+  return m;
+}
+
 void Simulation::refresh_ghosts() {
   // Real particles first, as they are; then each ghost: its parent reflected in the wall —
   // position and velocity mirrored, the in-plane stress reflected (S' = R S Rᵀ, R = I − 2nnᵀ),

@@ -106,6 +106,25 @@ class Simulation {
   };
   const Timers& timers() const { return timers_; }
 
+  // Memory the simulation holds, bytes (allocated capacities; benchmarks): the particle store
+  // (with the walls' ghost copy), the neighbour lists and cell lists, the contact's data, and
+  // the integrator's half-step and start-of-step copies. Transient buffers of one evaluation
+  // (the pair loops' per-particle tables) are not counted: peak RSS has them.
+  struct MemoryUse {
+    std::size_t particles = 0, neighbor_lists = 0, contact = 0, integrator = 0;
+    std::size_t total() const { return particles + neighbor_lists + contact + integrator; }
+  };
+  MemoryUse memory_use() const;
+
+  // What the continuum pair loop reads (benchmarks count its pairs): the particles and list it
+  // sums over (with mirror walls, the real particles and their ghosts), and its parameters.
+  const ParticleSet& continuum_particles() const { return ghosts_ ? aug_ : ps_; }
+  const NeighborList& continuum_list() const { return ghosts_ ? aug_nl_ : nl_; }
+  const ContinuumParams& continuum_params() const { return cprm_; }
+  // Rebuilds the lists at the current positions, as a step does once the skin is used up
+  // (benchmarks time it). The sums do not change: the list keeps every pair within reach.
+  void rebuild_neighbors();
+
  private:
   void evaluate();          // neighbours, material state, rates at the current state
   // EOS (P, c) at the current state; fracture is decided (and set for good) only at the end of
