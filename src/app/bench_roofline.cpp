@@ -167,7 +167,8 @@ namespace {
 struct SizePoint {
   double h = 0.0;
   long particles = 0, steps = 0;
-  double step_ms = 0.0, setup_s = 0.0, rebuild_ms = 0.0, frame_ms = 0.0;
+  double step_ms = 0.0, setup_s = 0.0, rebuild_ms = 0.0;
+  double frame_ms = 0.0, snapshot_ms = 0.0, encode_ms = 0.0, write_ms = 0.0, frame_mb = 0.0;  // one .vtp frame
   Timers phase_ms;  // per step
   double pairs_per_particle = 0.0, bytes = 0.0, rss = 0.0, peak_rss = 0.0;
 };
@@ -208,8 +209,16 @@ SizePoint measure_size(const std::string& scene_path, std::vector<std::string> s
   pt.rebuild_ms = 1e3 * seconds_since(t0);
   const auto frame = std::filesystem::temp_directory_path() / ("csph_bench_frame_" + std::to_string(getpid()) + ".vtp");
   t0 = Clock::now();
-  csph::write_vtp(frame.string(), csph::make_snapshot(sim, csph::registered_fields(sim), sc.output.fields));
-  pt.frame_ms = 1e3 * seconds_since(t0);
+  const csph::Snapshot snap = csph::make_snapshot(sim, csph::registered_fields(sim), sc.output.fields);
+  pt.snapshot_ms = 1e3 * seconds_since(t0);
+  t0 = Clock::now();
+  const std::string doc = csph::vtp_document(snap);  // write_vtp's two parts, timed apart
+  pt.encode_ms = 1e3 * seconds_since(t0);
+  t0 = Clock::now();
+  csph::write_file_atomic(frame.string(), doc);
+  pt.write_ms = 1e3 * seconds_since(t0);
+  pt.frame_ms = pt.snapshot_ms + pt.encode_ms + pt.write_ms;
+  pt.frame_mb = double(doc.size()) / 1048576.0;
   std::filesystem::remove(frame);
   pt.bytes = double(sim.memory_use().total());
   pt.rss = csph::perf::resident_bytes();
@@ -223,6 +232,7 @@ struct Series {
   double (*of)(const SizePoint&);
 };
 const Series kSeries[] = {
+    {"pairs a step", [](const SizePoint& p) { return p.pairs_per_particle * double(p.particles); }},
     {"time a step", [](const SizePoint& p) { return p.step_ms; }},
     {"  neighbours (a step)", [](const SizePoint& p) { return p.phase_ms.neighbors; }},
     {"  material", [](const SizePoint& p) { return p.phase_ms.material; }},
@@ -239,13 +249,14 @@ const Series kSeries[] = {
 void write_scaling_csv(const std::string& path, const std::vector<SizePoint>& pts) {
   std::ofstream out(path);
   out << "particles,h_m,steps,ms_per_step,neighbours_ms,material_ms,continuum_ms,contact_ms,update_ms,rebuild_ms,"
-         "frame_ms,setup_s,pairs_per_particle,bytes,bytes_per_particle,rss_MB,peak_rss_MB,log10_particles,"
+         "frame_ms,frame_snapshot_ms,frame_encode_ms,frame_write_ms,frame_MB,setup_s,pairs_per_particle,bytes,bytes_per_particle,rss_MB,peak_rss_MB,log10_particles,"
          "log10_ms_per_step,log10_us_per_particle_step,log10_bytes\n";
   for (const auto& p : pts) {
     const double n = double(p.particles);
     out << p.particles << ',' << p.h << ',' << p.steps << ',' << p.step_ms << ',' << p.phase_ms.neighbors << ','
         << p.phase_ms.material << ',' << p.phase_ms.continuum << ',' << p.phase_ms.contact << ',' << p.phase_ms.update
-        << ',' << p.rebuild_ms << ',' << p.frame_ms << ',' << p.setup_s << ',' << p.pairs_per_particle << ','
+        << ',' << p.rebuild_ms << ',' << p.frame_ms << ',' << p.snapshot_ms << ',' << p.encode_ms << ',' << p.write_ms
+        << ',' << p.frame_mb << ',' << p.setup_s << ',' << p.pairs_per_particle << ','
         << p.bytes << ',' << p.bytes / n << ',' << p.rss / 1048576.0 << ',' << p.peak_rss / 1048576.0 << ','
         << std::log10(n) << ',' << std::log10(p.step_ms) << ',' << std::log10(1e3 * p.step_ms / n) << ','
         << std::log10(p.bytes) << '\n';
@@ -291,6 +302,11 @@ int bench_scaling_main(const std::string& scene_path, const std::vector<std::str
     const auto top = csph::perf::fit_power_law({n.begin() + long(k0), n.end()}, {y.begin() + long(k0), y.end()});
     std::printf("%-24s %10.3f %14.3f%s\n", s.name, all.exponent, top.exponent,
                 top.points >= 2 && top.exponent > 1.1 ? "  super-linear" : "");
+  }
+  if (!pts.empty()) {
+    const SizePoint& p = pts.back();
+    std::printf("frame at %ld particles: %.1f MB, snapshot %.1f ms, encoding %.1f ms, write and fsync %.1f ms\n",
+                p.particles, p.frame_mb, p.snapshot_ms, p.encode_ms, p.write_ms);
   }
   if (!csv_path.empty()) {
     write_scaling_csv(csv_path, pts);
