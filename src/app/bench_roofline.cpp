@@ -202,6 +202,8 @@ SizePoint measure_size(const std::string& scene_path, std::vector<std::string> s
   pt.phase_ms = {st.phases.neighbors * ms, st.phases.material * ms, st.phases.continuum * ms, st.phases.contact * ms,
                  st.phases.update * ms};
   pt.pairs_per_particle = double(st.per_step.pairs) / double(pt.particles);
+  pt.bytes = double(sim.memory_use().total());
+  pt.rss = csph::perf::resident_bytes();  // before the frame's copies of the state
   // The list and contact candidates rebuilt as a step does when the skin is used up (rare in a
   // few steps, so timed apart), and one frame of the scene's output fields written.
   t0 = Clock::now();
@@ -220,9 +222,7 @@ SizePoint measure_size(const std::string& scene_path, std::vector<std::string> s
   pt.frame_ms = pt.snapshot_ms + pt.encode_ms + pt.write_ms;
   pt.frame_mb = double(doc.size()) / 1048576.0;
   std::filesystem::remove(frame);
-  pt.bytes = double(sim.memory_use().total());
-  pt.rss = csph::perf::resident_bytes();
-  pt.peak_rss = 1024.0 * double(csph::peak_memory_kb());
+  pt.peak_rss = 1024.0 * double(csph::peak_memory_kb());  // the frame's document included
   return pt;
 }
 
