@@ -7,6 +7,22 @@
 
 namespace csph {
 
+namespace {
+
+// Sizes the list's index to `count` entries. Growing it by resize would double its capacity
+// (libstdc++): a list rebuilt with a few more pairs than the last then held twice the memory it
+// needs (the ball-plate's, 277 bytes a particle instead of 154). Reallocated with 1/16
+// headroom instead, so that small growth does not reallocate at every rebuild.
+void size_index(NeighborList& out, std::size_t count) {
+  if (count > out.index.capacity()) {
+    std::vector<int>().swap(out.index);  // the old entries are overwritten anyway: no copy
+    out.index.reserve(count + count / 16);
+  }
+  out.index.resize(count);
+}
+
+}  // namespace
+
 void CellList::build(const std::vector<Vec2>& x, double radius) {
   const int n = int(x.size());
   radius_ = radius;
@@ -79,7 +95,7 @@ void CellList::neighbors(const std::vector<Vec2>& x, const std::vector<int>& bod
     out.offset[i + 1] = count;
   }
   for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  out.index.resize(out.offset[n]);
+  size_index(out, std::size_t(out.offset[n]));
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int k = out.offset[i];
@@ -107,7 +123,7 @@ void CellList::cross_body_neighbors(const std::vector<Vec2>& x, const std::vecto
     out.offset[i + 1] = count;
   }
   for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  out.index.resize(out.offset[n]);
+  size_index(out, std::size_t(out.offset[n]));
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
