@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   std::string bench_scene = "configs/rod_impact.json";
   std::vector<std::string> bench_sets;
   auto* bench = app.add_subcommand(
-      "bench", "Measure particle-steps per second and peak memory of a scene (no output files)");
+      "bench", "Measure particle-steps per second and peak memory of a scene (no output files but --csv)");
   bench->add_option("scene", bench_scene, "Scene file (default configs/rod_impact.json)");
   bench->add_option("--steps", bench_steps, "Steps to time (after 10 warm-up steps)");
   bench->add_option("--threads", bench_threads, "Thread counts to measure (default 1 2)");
