@@ -205,10 +205,14 @@ SizePoint measure_size(const std::string& scene_path, std::vector<std::string> s
   pt.bytes = double(sim.memory_use().total());
   pt.rss = csph::perf::resident_bytes();  // before the frame's copies of the state
   // The list and contact candidates rebuilt as a step does when the skin is used up (rare in a
-  // few steps, so timed apart), and one frame of the scene's output fields written.
-  t0 = Clock::now();
-  sim.rebuild_neighbors();
-  pt.rebuild_ms = 1e3 * seconds_since(t0);
+  // few steps, so timed apart; the fastest of 3, the machine may be shared), and one frame of
+  // the scene's output fields written.
+  pt.rebuild_ms = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    t0 = Clock::now();
+    sim.rebuild_neighbors();
+    pt.rebuild_ms = std::min(pt.rebuild_ms, 1e3 * seconds_since(t0));
+  }
   const auto frame = std::filesystem::temp_directory_path() / ("csph_bench_frame_" + std::to_string(getpid()) + ".vtp");
   t0 = Clock::now();
   const csph::Snapshot snap = csph::make_snapshot(sim, csph::registered_fields(sim), sc.output.fields);

@@ -36,37 +36,27 @@ __attribute__((optimize("no-tree-vectorize"))) double scalar_chains(long iters) 
   return s;
 }
 
-__attribute__((target("avx2,fma"))) double avx2_chains(long iters) {
-  __m256d a[kChains];
-  const __m256d b = _mm256_set1_pd(kB), c = _mm256_set1_pd(kC);
-  for (int j = 0; j < kChains; ++j) a[j] = _mm256_set1_pd(1.0 + 1e-3 * j);
-  for (long k = 0; k < iters; ++k) {
-#pragma GCC unroll 16
-    for (int j = 0; j < kChains; ++j) a[j] = _mm256_fmadd_pd(a[j], b, c);
+// The vector loops: one body for both widths (each function needs its own target attribute for
+// the intrinsics, so a template cannot serve). The sum goes through memory: GCC 12 warns inside
+// _mm512_reduce_add_pd (-Wuninitialized).
+#define CSPH_VECTOR_CHAINS(target_isa, name, V, lanes, set1, fmadd, storeu)       \
+  __attribute__((target(target_isa))) double name(long iters) {                   \
+    V a[kChains];                                                                  \
+    const V b = set1(kB), c = set1(kC);                                            \
+    for (int j = 0; j < kChains; ++j) a[j] = set1(1.0 + 1e-3 * j);                 \
+    for (long k = 0; k < iters; ++k) {                                             \
+      _Pragma("GCC unroll 16") for (int j = 0; j < kChains; ++j) a[j] = fmadd(a[j], b, c); \
+    }                                                                              \
+    double out[lanes], sum = 0.0;                                                  \
+    for (int j = 0; j < kChains; ++j) {                                            \
+      storeu(out, a[j]);                                                           \
+      for (double v : out) sum += v;                                               \
+    }                                                                              \
+    return sum;                                                                    \
   }
-  __m256d s = a[0];
-  for (int j = 1; j < kChains; ++j) s = _mm256_add_pd(s, a[j]);
-  double out[4];
-  _mm256_storeu_pd(out, s);
-  return out[0] + out[1] + out[2] + out[3];
-}
-
-__attribute__((target("avx512f"))) double avx512_chains(long iters) {
-  __m512d a[kChains];
-  const __m512d b = _mm512_set1_pd(kB), c = _mm512_set1_pd(kC);
-  for (int j = 0; j < kChains; ++j) a[j] = _mm512_set1_pd(1.0 + 1e-3 * j);
-  for (long k = 0; k < iters; ++k) {
-#pragma GCC unroll 16
-    for (int j = 0; j < kChains; ++j) a[j] = _mm512_fmadd_pd(a[j], b, c);
-  }
-  __m512d s = a[0];
-  for (int j = 1; j < kChains; ++j) s = _mm512_add_pd(s, a[j]);
-  double out[8];  // not _mm512_reduce_add_pd: GCC 12 warns inside it (-Wuninitialized)
-  _mm512_storeu_pd(out, s);
-  double sum = 0.0;
-  for (double v : out) sum += v;
-  return sum;
-}
+CSPH_VECTOR_CHAINS("avx2,fma", avx2_chains, __m256d, 4, _mm256_set1_pd, _mm256_fmadd_pd, _mm256_storeu_pd)
+CSPH_VECTOR_CHAINS("avx512f", avx512_chains, __m512d, 8, _mm512_set1_pd, _mm512_fmadd_pd, _mm512_storeu_pd)
+#undef CSPH_VECTOR_CHAINS
 
 // GFLOP/s of `threads` threads each running chains(iters) at once; the sums are kept so the
 // loops cannot be dropped.
