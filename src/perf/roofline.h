@@ -28,7 +28,9 @@ Peak measure_peak(int threads, double seconds = 0.05, int repeats = 3);
 
 // The continuum pair loop's work at a state, as the loop of the parameters' formulation
 // (continuum.cpp, continuum_area.cpp) would do it over this list and these particles. The
-// branch conditions copy the loops': keep them in step when the loops change.
+// branch conditions copy the loops': keep them in step when the loops change. After a step the
+// positions are those its rates were evaluated at; the velocities are the end-of-step ones (the
+// loop saw the predicted ones), which only the approaching count reads.
 struct PairCounts {
   long particles = 0;
   long entries = 0;      // list entries the loop visits (the Verlet skin's included)
