@@ -192,8 +192,7 @@ int main(int argc, char** argv) {
     }
     if (*bench && bench_scaling)
       return bench_scaling_main(bench_scene, bench_sets, bench_steps, bench_threads.front(), bench_min_particles,
-                                bench_max_particles,
-                                bench_seconds, bench_csv);
+                                bench_max_particles, bench_seconds, bench_csv);
     if (*bench) return bench_main(bench_scene, bench_sets, bench_steps, bench_threads);
   } catch (const csph::SceneError& e) {
     std::fprintf(stderr, "csph: error: %s\n", e.what());
