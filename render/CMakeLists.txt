@@ -15,6 +15,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_path(CSPH_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(CSPH_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 if(NOT TARGET nlohmann_json::nlohmann_json)
   find_package(nlohmann_json 3.10 REQUIRED)
 endif()
@@ -33,6 +34,7 @@ add_library(csph_render STATIC
   offscreen_window.cpp
   osmesa_context.cpp
   outline.cpp
+  png_encode.cpp
   plot.cpp
   rerender.cpp
   text_style.cpp
@@ -52,7 +54,7 @@ target_include_directories(csph_render PRIVATE ${CSPH_OSMESA_INCLUDE_DIR})
 # shared with `csph run --restart` and fuzzed without VTK.
 target_link_libraries(csph_render
   PUBLIC csph_solver CLI11::CLI11 ${CSPH_OSMESA_LIBRARY}
-  PRIVATE ${VTK_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE ${VTK_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
 
 # The GLX shim's functions must be in the executable's dynamic symbol table so that
 # libGLEW binds to them instead of libGLX's stubs.

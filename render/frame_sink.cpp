@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -48,6 +49,12 @@ FrameSink::FrameSink(const RenderRequest& request, const std::string& out_dir, s
   std::error_code ec;
   std::filesystem::create_directories(png_dir_, ec);
   if (ec) throw std::runtime_error("cannot create " + png_dir_ + ": " + ec.message());
+  // llvmpipe rasterises on threads of its own, one a core, unless told otherwise: beside a
+  // solver that keeps every core busy they only compete with it (and with each other), for
+  // about 5 % more CPU than drawing on the render thread itself. Read when Mesa creates its
+  // first context, on the render thread; set here, before that thread starts. A value the
+  // user gave is kept.
+  setenv("LP_NUM_THREADS", "0", 0);
   worker_ = std::thread(&FrameSink::run, this);
 }
 

@@ -9,7 +9,6 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkProp.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
@@ -28,6 +27,7 @@
 #include <unistd.h>
 
 #include "render/osmesa_context.h"
+#include "render/png_encode.h"
 
 namespace csph::render {
 
@@ -103,6 +103,7 @@ OffscreenWindow::OffscreenWindow(int width, int height)
   impl_->grabber->SetInput(w);
   impl_->grabber->SetInputBufferTypeToRGB();
   impl_->grabber->ReadFrontBufferOff();
+  impl_->grabber->ShouldRerenderOff();
 }
 
 OffscreenWindow::~OffscreenWindow() {
@@ -181,14 +182,17 @@ void OffscreenWindow::render_to_file(const std::string& path, const std::vector<
 
 void write_png_atomically(vtkImageData* image, const std::string& png_path, int compression) {
   namespace fs = std::filesystem;
-  const fs::path target(png_path);
-  const fs::path tmp = temporary_beside(target);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetCompressionLevel(compression);
-  writer->SetFileName(tmp.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0 || !fs::exists(tmp)) {
+  int dims[3];
+  image->GetDimensions(dims);
+  if (image->GetScalarType() != VTK_UNSIGNED_CHAR || dims[2] != 1)
+    throw std::runtime_error("cannot write PNG " + png_path + ": expected a 2D image of 8-bit channels");
+  const std::string bytes = encode_png(static_cast<const unsigned char*>(image->GetScalarPointer()), dims[0],
+                                       dims[1], image->GetNumberOfScalarComponents(), true, compression);
+  const fs::path tmp = temporary_beside(fs::path(png_path));
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  const bool ok = f && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
+  if (f) std::fclose(f);
+  if (!ok) {
     std::error_code ec;
     fs::remove(tmp, ec);
     throw std::runtime_error("cannot write PNG " + tmp.string());
