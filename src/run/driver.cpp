@@ -18,9 +18,9 @@
 #include <sstream>
 
 #include "io/files.h"
+#include "io/frame_writer.h"
 #include "io/run_files.h"
 #include "io/paraview_script.h"
-#include "io/vtp.h"
 #include "physics/contact.h"
 #include "run/checks.h"
 #include "run/perforation.h"
@@ -187,6 +187,27 @@ void write_profiles(const Simulation& sim, const fs::path& dir) {
     write_file_atomic((dir / ("profile_" + sim.scene().bodies[b].name + ".csv")).string(), o.str());
   }
 }
+
+// What the frames cost the solver's thread: the time from a frame's snapshot to its hand-over
+// (the snapshot, the frame consumer's copy, a wait on a full queue), the longest and the mean,
+// against the mean wall time of a step of the run.
+struct OutputStall {
+  double longest_s = 0.0, total_s = 0.0;
+  long frames = 0, longest_step = -1;
+
+  void add(double seconds, long step) {
+    total_s += seconds;
+    ++frames;
+    if (seconds > longest_s) longest_s = seconds, longest_step = step;
+  }
+  json to_json(double loop_wall_s, long steps) const {
+    return {{"frames_this_run", frames},
+            {"longest_frame_stall_s", longest_s},
+            {"longest_frame_stall_step", longest_step},
+            {"mean_frame_stall_s", frames > 0 ? total_s / double(frames) : 0.0},
+            {"mean_step_s", steps > 0 ? loop_wall_s / double(steps) : 0.0}};
+  }
+};
 
 // Kinetic plus internal energy of particle i, J.
 double particle_energy(const ParticleSet& ps, std::size_t i) {
@@ -447,18 +468,24 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   // of a restarted run's new frames only), the scene's fixed ranges where it has them.
   FieldRanges field_ranges;
   for (const auto& [field, range] : scene.output.render.ranges) field_ranges.fix(field, range);
+  // The frame files are written on the writer's thread; the solver pays for the snapshot (and
+  // the frame consumer's copy of it). Its destructor writes what is queued on every way out.
+  FrameWriter writer(dir.string(), frames, std::move(field_ranges));
+  OutputStall stall;
   auto write_frame = [&]() {
+    const auto t0 = std::chrono::steady_clock::now();
     char name[64];
     std::snprintf(name, sizeof name, "vtp/frame_%05zu.vtp", frames.size());
     Snapshot snap = make_snapshot(sim, specs, wanted);
-    write_vtp((dir / name).string(), snap);
     frames.emplace_back(sim.time(), name);
-    write_pvd((dir / "frames.pvd").string(), frames);
-    field_ranges.add(snap);
-    std::vector<std::string> names;
-    for (const auto& f : snap.fields) names.push_back(f.name);
-    write_file_atomic((dir / "paraview.py").string(), paraview_script(snap.geometry, names, field_ranges.ranges()));
     if (opt.on_frame) opt.on_frame(snap, long(frames.size()) - 1);
+    writer.submit(std::move(snap), name);
+    stall.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), sim.step());
+  };
+  // A checkpoint claims the frames submitted so far: they must be on disk first.
+  auto checkpoint = [&] {
+    writer.drain();
+    write_run_checkpoint(sim, dir, driver_state());
   };
   auto outputs = [&](bool force) {
     const double eps = 1e-9 * (scene.output.history_interval_s);
@@ -499,6 +526,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   double last_print = -1.0;
   g_signal.store(0);
   if (!opt.restart) outputs(true);  // a restart's step had its outputs before its checkpoint
+  const double loop_wall0 = wall();
   const long ck_every = scene.output.checkpoint_every_steps;
   res.status = "completed";
   std::optional<Instability> bad;
@@ -526,8 +554,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     track_overlap();
     const bool last = sim.time() >= t_end * (1.0 - 1e-12);
     outputs(last);
-    if (ck_every > 0 && sim.step() % ck_every == 0 && !energy_blowup)
-      write_run_checkpoint(sim, dir, driver_state());
+    if (ck_every > 0 && sim.step() % ck_every == 0 && !energy_blowup) checkpoint();
     if (energy_blowup) {
       res.status = "unstable";
       res.exit_code = 3;
@@ -555,7 +582,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       res.status = "interrupted";
       res.exit_code = 128 + g_signal.load();
       if (!last) write_frame();
-      if (ck_every <= 0 || sim.step() % ck_every != 0) write_run_checkpoint(sim, dir, driver_state());
+      if (ck_every <= 0 || sim.step() % ck_every != 0) checkpoint();
       break;
     }
     if (tty) {
@@ -572,6 +599,8 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     }
   }
   if (tty) std::fprintf(stderr, "\n");
+  const double loop_wall = wall() - loop_wall0;
+  writer.finish();  // every frame on disk before the summary says how many
 
   res.steps = sim.step();
   res.wall_seconds = wall_before + wall();
@@ -660,6 +689,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   s["timers_s"] = {{"neighbors", tm.neighbors}, {"material", tm.material}, {"continuum", tm.continuum},
                    {"contact", tm.contact},     {"update", tm.update}};
   s["frames"] = frames.size();
+  s["output"] = stall.to_json(loop_wall, sim.step() - step0);
   write_profiles(sim, dir);
   if (!scene.checks.empty()) {  // history.csv is flushed after every row
     ContactTimes facts{first_contact, last_contact, {}};

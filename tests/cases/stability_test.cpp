@@ -325,6 +325,12 @@ TEST_CASE("CFL: 0.9 of the measured limit completes; 3x the limit stops as unsta
   const json ok_summary = json::parse(read_text(ok.dir / "summary.json"));
   CHECK(ok_summary["status"] == "completed");
   CHECK(ok_summary["energy"]["relative_error"].get<double>() < 0.01);
+  // What the frames cost the solver's thread is reported, against the time of a step.
+  const json& out = ok_summary["output"];
+  CHECK(out["frames_this_run"] == ok_summary["frames"]);
+  CHECK(out["longest_frame_stall_s"].get<double>() > 0.0);
+  CHECK(out["mean_frame_stall_s"].get<double>() <= out["longest_frame_stall_s"].get<double>());
+  CHECK(out["mean_step_s"].get<double>() > 0.0);
 
   const CliRun bad = csph_run_rod(3 * kCflLimit, "cfl_above_limit");
   INFO(bad.err);
@@ -352,6 +358,8 @@ TEST_CASE("CFL: 0.9 of the measured limit completes; 3x the limit stops as unsta
   }
   CHECK(frames >= 1);
   CHECK(listed == frames);
+  // Every frame the run made before the stop is on disk (the writer drained on the way out).
+  CHECK(frames == summary["frames"].get<int>());
   // The checker itself: a frame cut short is reported.
   const std::string first = read_text(bad.dir / "vtp" / "frame_00000.vtp");
   const fs::path cut = fs::path(CSPH_BINARY_DIR) / "cfl_cut_frame.vtp";
