@@ -1,14 +1,27 @@
 // Test support: regular lattices of particles and their neighbour lists.
 #pragma once
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "core/particles.h"
 #include "neighbor/cell_list.h"
 #include "physics/continuum.h"
 
 namespace csph::test {
+
+// A fresh, empty directory <temp>/<prefix>_<pid>/<name> with a vtp/ inside, for a test's files.
+inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(getpid())) / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d / "vtp");
+  return d;
+}
 
 // A block of nr × nz particles at spacing d0: r (or x) = (i + ½) d0, z = (k − nz/2 + ½) d0,
 // density rho0, masses ρ0·V (ring volumes 2π r d0² in axisymmetry).

@@ -1,14 +1,13 @@
 // The run's frame writer (src/io/frame_writer.h): every frame written, in order, byte for byte
 // as the synchronous path writes it; frames.pvd never lists a frame that is not on disk; a
 // write error reaches the solver's thread; frames queued when the run stops are written.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "support.h"
 #include "io/files.h"
 #include "io/frame_writer.h"
 
@@ -17,12 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("csph_frame_writer_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d / "vtp");
-  return d;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("csph_frame_writer_test", name); }
 
 std::string read_all(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

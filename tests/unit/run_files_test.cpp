@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support.h"
 #include "io/dir_lock.h"
 #include "io/run_files.h"
 
@@ -16,12 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("csph_run_files_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d / "vtp");
-  return d;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("csph_run_files_test", name); }
 
 std::string refusal_of_name(const std::string& dir, const std::string& name) {
   try {
