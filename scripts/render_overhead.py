@@ -54,6 +54,6 @@ print(f"fastest wall: render {best['render']:.2f} s, --no-render {best['no_rende
 o = s.get("output")  # absent before the frame writer
 if o:
     print(f"longest frame stall {o['longest_frame_stall_s'] * 1e3:.3f} ms (step {o['longest_frame_stall_step']}), "
-          f"mean {o['mean_frame_stall_s'] * 1e3:.3f} ms; mean step {o['mean_step_s'] * 1e3:.3f} ms "
+          f"mean {o['mean_frame_stall_s'] * 1e3:.3f} ms, CPU at most {o['longest_frame_stall_cpu_s'] * 1e3:.3f} ms; mean step {o['mean_step_s'] * 1e3:.3f} ms "
           f"(longest stall / step {o['longest_frame_stall_s'] / o['mean_step_s']:.2f})")
 subprocess.run(["rm", "-rf", out])

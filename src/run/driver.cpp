@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <algorithm>
@@ -190,21 +191,30 @@ void write_profiles(const Simulation& sim, const fs::path& dir) {
 
 // What the frames cost the solver's thread: the time from a frame's snapshot to its hand-over
 // (the snapshot, the frame consumer's copy, a wait on a full queue), the longest and the mean,
-// against the mean wall time of a step of the run.
+// against the mean wall time of a step of the run. Also the thread's CPU time for it: on a
+// shared machine the wall time includes the solver being descheduled, which the CPU time does
+// not.
 struct OutputStall {
-  double longest_s = 0.0, total_s = 0.0;
+  double longest_s = 0.0, total_s = 0.0, longest_cpu_s = 0.0;
   long frames = 0, longest_step = -1;
 
-  void add(double seconds, long step) {
+  static double thread_cpu_s() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  }
+  void add(double seconds, double cpu_seconds, long step) {
     total_s += seconds;
     ++frames;
     if (seconds > longest_s) longest_s = seconds, longest_step = step;
+    longest_cpu_s = std::max(longest_cpu_s, cpu_seconds);
   }
   json to_json(double loop_wall_s, long steps) const {
     return {{"frames_this_run", frames},
             {"longest_frame_stall_s", longest_s},
             {"longest_frame_stall_step", longest_step},
             {"mean_frame_stall_s", frames > 0 ? total_s / double(frames) : 0.0},
+            {"longest_frame_stall_cpu_s", longest_cpu_s},
             {"mean_step_s", steps > 0 ? loop_wall_s / double(steps) : 0.0}};
   }
 };
@@ -474,13 +484,15 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   OutputStall stall;
   auto write_frame = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = OutputStall::thread_cpu_s();
     char name[64];
     std::snprintf(name, sizeof name, "vtp/frame_%05zu.vtp", frames.size());
     Snapshot snap = make_snapshot(sim, specs, wanted);
     frames.emplace_back(sim.time(), name);
     if (opt.on_frame) opt.on_frame(snap, long(frames.size()) - 1);
     writer.submit(std::move(snap), name);
-    stall.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), sim.step());
+    stall.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+              OutputStall::thread_cpu_s() - cpu0, sim.step());
   };
   // A checkpoint claims the frames submitted so far: they must be on disk first.
   auto checkpoint = [&] {

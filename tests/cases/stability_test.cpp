@@ -330,6 +330,7 @@ TEST_CASE("CFL: 0.9 of the measured limit completes; 3x the limit stops as unsta
   CHECK(out["frames_this_run"] == ok_summary["frames"]);
   CHECK(out["longest_frame_stall_s"].get<double>() > 0.0);
   CHECK(out["mean_frame_stall_s"].get<double>() <= out["longest_frame_stall_s"].get<double>());
+  CHECK(out["longest_frame_stall_cpu_s"].get<double>() > 0.0);
   CHECK(out["mean_step_s"].get<double>() > 0.0);
 
   const CliRun bad = csph_run_rod(3 * kCflLimit, "cfl_above_limit");
