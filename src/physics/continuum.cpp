@@ -221,8 +221,7 @@ namespace {
 // The particle fields the vectorised loops read, as plain arrays, and their outputs; kept from
 // step to step (one per calling thread) so that nothing is allocated per step.
 struct PairWorkspace {
-  std::vector<double> r, z, ur, uz, m, rho, irho, cs, srr, szz, srz, stt;
-  std::vector<double> ieta, area, rt;  // area-weighted formulation only
+  std::vector<double> pack;  // pairs::kPack doubles a particle (pair_kernels.h)
   std::vector<double> ar, az, drho, de, Drr, Dzz, Drz, Dtt, spin, mu_max;
   std::vector<double> scratch;
 
@@ -258,28 +257,32 @@ PairWorkspace& workspace() {
   return w;
 }
 
+// Fields of the particle records (pair_kernels.h): one set for both formulations.
+enum Field { kR, kZ, kUr, kUz, kM, kRho, kIrho, kCs, kSrr, kSzz, kSrz, kStt, kIeta, kArea, kRt };
+
 void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
   PairWorkspace& w = workspace();
   const int n = int(ps.size());
-  for (auto* v : {&w.r, &w.z, &w.ur, &w.uz, &w.m, &w.rho, &w.irho, &w.cs, &w.srr, &w.szz, &w.srz, &w.stt})
-    v->resize(n);
+  w.pack.resize(std::size_t(pairs::kPack) * std::size_t(n));
+  double* P = w.pack.data();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    w.r[i] = ps.x[i][0]; w.z[i] = ps.x[i][1]; w.ur[i] = ps.v[i][0]; w.uz[i] = ps.v[i][1];
-    w.m[i] = ps.m[i]; w.rho[i] = ps.rho[i]; w.irho[i] = 1.0 / ps.rho[i]; w.cs[i] = ps.cs[i];
+    double* q = P + std::size_t(pairs::kPack) * std::size_t(i);
+    q[kR] = ps.x[i][0]; q[kZ] = ps.x[i][1]; q[kUr] = ps.v[i][0]; q[kUz] = ps.v[i][1];
+    q[kM] = ps.m[i]; q[kRho] = ps.rho[i]; q[kIrho] = 1.0 / ps.rho[i]; q[kCs] = ps.cs[i];
     // σ/ρ² per particle (compression-positive).
     const double ir2 = 1.0 / (ps.rho[i] * ps.rho[i]);
     const Sym4& S = ps.S[i];
-    w.srr[i] = (ps.p[i] - S.rr) * ir2; w.szz[i] = (ps.p[i] - S.zz) * ir2;
-    w.srz[i] = -S.rz * ir2;            w.stt[i] = (ps.p[i] - S.tt) * ir2;
+    q[kSrr] = (ps.p[i] - S.rr) * ir2; q[kSzz] = (ps.p[i] - S.zz) * ir2;
+    q[kSrz] = -S.rz * ir2;            q[kStt] = (ps.p[i] - S.tt) * ir2;
   }
   pairs::RingIn in;
   in.n = n;
   in.offset = nl.offset.data();
   in.index = nl.index.data();
-  in.r = w.r.data(); in.z = w.z.data(); in.ur = w.ur.data(); in.uz = w.uz.data(); in.m = w.m.data();
-  in.rho = w.rho.data(); in.irho = w.irho.data(); in.cs = w.cs.data();
-  in.srr = w.srr.data(); in.szz = w.szz.data(); in.srz = w.srz.data(); in.stt = w.stt.data();
+  in.r = P + kR; in.z = P + kZ; in.ur = P + kUr; in.uz = P + kUz; in.m = P + kM;
+  in.rho = P + kRho; in.irho = P + kIrho; in.cs = P + kCs;
+  in.srr = P + kSrr; in.szz = P + kSzz; in.srz = P + kSrz; in.stt = P + kStt;
   in.h = prm.h; in.cutoff = prm.cutoff; in.alpha = prm.alpha; in.beta = prm.beta;
   in.energy = prm.energy;
   in.correct = prm.correct_gradient;
@@ -300,29 +303,29 @@ void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
 void area_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
   PairWorkspace& w = workspace();
   const int n = int(ps.size());
-  for (auto* v : {&w.r, &w.z, &w.ur, &w.uz, &w.m, &w.rho, &w.cs, &w.srr, &w.szz, &w.srz, &w.stt, &w.ieta, &w.area,
-                  &w.rt})
-    v->resize(n);
+  w.pack.resize(std::size_t(pairs::kPack) * std::size_t(n));
+  double* P = w.pack.data();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    w.r[i] = ps.x[i][0]; w.z[i] = ps.x[i][1]; w.ur[i] = ps.v[i][0]; w.uz[i] = ps.v[i][1];
-    w.m[i] = ps.m[i]; w.rho[i] = ps.rho[i]; w.cs[i] = ps.cs[i];
+    double* q = P + std::size_t(pairs::kPack) * std::size_t(i);
+    q[kR] = ps.x[i][0]; q[kZ] = ps.x[i][1]; q[kUr] = ps.v[i][0]; q[kUz] = ps.v[i][1];
+    q[kM] = ps.m[i]; q[kRho] = ps.rho[i]; q[kCs] = ps.cs[i];
     const double rt = std::max(ps.x[i][0], 0.25 * ps.spacing[i]);
     const double ieta = 1.0 / (2.0 * M_PI * rt * ps.rho[i]);
     const double irho = 1.0 / ps.rho[i];
     const Sym4& S = ps.S[i];
-    w.srr[i] = (ps.p[i] - S.rr) * irho; w.szz[i] = (ps.p[i] - S.zz) * irho;
-    w.srz[i] = -S.rz * irho;            w.stt[i] = (ps.p[i] - S.tt) * irho;
-    w.ieta[i] = ieta; w.area[i] = ps.m[i] * ieta; w.rt[i] = rt;
+    q[kSrr] = (ps.p[i] - S.rr) * irho; q[kSzz] = (ps.p[i] - S.zz) * irho;
+    q[kSrz] = -S.rz * irho;            q[kStt] = (ps.p[i] - S.tt) * irho;
+    q[kIeta] = ieta; q[kArea] = ps.m[i] * ieta; q[kRt] = rt;
   }
   pairs::AreaIn in;
   in.n = n;
   in.offset = nl.offset.data();
   in.index = nl.index.data();
-  in.r = w.r.data(); in.z = w.z.data(); in.ur = w.ur.data(); in.uz = w.uz.data(); in.m = w.m.data();
-  in.rho = w.rho.data(); in.cs = w.cs.data();
-  in.srr = w.srr.data(); in.szz = w.szz.data(); in.srz = w.srz.data(); in.stt = w.stt.data();
-  in.ieta = w.ieta.data(); in.area = w.area.data(); in.rt = w.rt.data();
+  in.r = P + kR; in.z = P + kZ; in.ur = P + kUr; in.uz = P + kUz; in.m = P + kM;
+  in.rho = P + kRho; in.cs = P + kCs;
+  in.srr = P + kSrr; in.szz = P + kSzz; in.srz = P + kSrz; in.stt = P + kStt;
+  in.ieta = P + kIeta; in.area = P + kArea; in.rt = P + kRt;
   in.h = prm.h; in.alpha = prm.alpha; in.beta = prm.beta;
   in.energy = prm.energy;
   in.correct = prm.correct_gradient;

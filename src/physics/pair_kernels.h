@@ -32,6 +32,11 @@ Isa isa_from_name(const std::string& name);  // throws std::invalid_argument
 
 namespace pairs {
 
+// The per-particle inputs are fields of one record a particle, kPack doubles (two cache lines),
+// so that a neighbour's fields come in two lines rather than one line per field: each pointer
+// below points at its field in particle 0's record, and particle j's is at [kPack·j].
+constexpr int kPack = 16;
+
 // Inputs of the ring-kernel rates loop (axisymmetric, Gaussian ring kernel). Per particle:
 struct RingIn {
   int n = 0;

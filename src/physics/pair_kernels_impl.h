@@ -158,8 +158,8 @@ inline void compact(const int* idx, int begin, int end, const double* r, const d
   int a = 0, b = sc.row;
   for (int k = begin; k < end; ++k) {
     const int j = idx[k];
-    const double rj = r[j];
-    const double u = ri - rj, v = zi - z[j];
+    const double rj = r[pairs::kPack * j];
+    const double u = ri - rj, v = zi - z[pairs::kPack * j];
     const double q = u * u + v * v;
     const int keep = (q < rc2) & (j != skip);
     const int near = keep & (rj < split_r);
@@ -204,8 +204,8 @@ struct RingConst {
 template <bool Far, bool Viscous, bool Correct, bool AxisFix>
 void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, int begin, int end, RingSums& out) {
   const double h = C.h, alpha = C.alpha, beta = C.beta, eps_h2 = C.eps_h2, ih2 = C.ih2, wnorm = C.wnorm;
-  const double uri = C.UR[i], uzi = C.UZ[i], rhoi = C.RHO[i], ci = C.CS[i];
-  const double si_rr = C.SRR[i], si_zz = C.SZZ[i], si_rz = C.SRZ[i];
+  const double uri = C.UR[pairs::kPack * i], uzi = C.UZ[pairs::kPack * i], rhoi = C.RHO[pairs::kPack * i], ci = C.CS[pairs::kPack * i];
+  const double si_rr = C.SRR[pairs::kPack * i], si_zz = C.SZZ[pairs::kPack * i], si_rz = C.SRZ[pairs::kPack * i];
   const double *UR = C.UR, *UZ = C.UZ, *M = C.M, *RHO = C.RHO, *IRHO = C.IRHO, *CS = C.CS, *SRR = C.SRR,
                *SZZ = C.SZZ, *SRZ = C.SRZ, *STT = C.STT;
   const int* js = sc.js;
@@ -222,6 +222,7 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, int begin
   for (int l = 0; l < W; ++l) {
     const int k = kb + l;
     const int j = js[k];
+    const int jj = pairs::kPack * j;  // the neighbour's record
     const double dr = DR[k], dz = DZ[k], d2 = D2[k];
     const double rj = ri - dr;
     const double x = 2.0 * ri * rj * ih2;
@@ -232,21 +233,21 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, int begin
     const double q1 = b3.q1, qp = 0.5 * (1.0 + b3.q2), qm = 0.5 * (1.0 - b3.q2);
     const double a = ri - rj * q1;  // a_ij
     const double b = ri * q1 - rj;  // b_ij
-    const double urj = UR[j];
-    const double uzij = uzi - UZ[j];
-    const double gm = g * M[j];
+    const double urj = UR[jj];
+    const double uzij = uzi - UZ[jj];
+    const double gm = g * M[jj];
     double pi_ij = 0.0;
     const double vd = (uri - urj) * dr + uzij * dz;
     if (Viscous) {
       const double mu = h * vd / (d2 + eps_h2);
-      const double cbar = 0.5 * (ci + CS[j]);
-      const double rhobar = 0.5 * (rhoi + RHO[j]);
+      const double cbar = 0.5 * (ci + CS[jj]);
+      const double rhobar = 0.5 * (rhoi + RHO[jj]);
       const bool approach = vd < 0.0;
       const double pi_any = (-alpha * cbar * mu + beta * mu * mu) / rhobar;  // unconditional: a select
       pi_ij = approach ? pi_any : 0.0;
       mumax[l] = max_of(mumax[l], approach ? -mu * wt : 0.0);  // padding: wt = 0
     }
-    const double sj_rr = SRR[j], sj_zz = SZZ[j], sj_rz = SRZ[j], sj_tt = STT[j];
+    const double sj_rr = SRR[jj], sj_zz = SZZ[jj], sj_rz = SRZ[jj], sj_tt = STT[jj];
     ar[l] += gm * (si_rr * a + si_rz * dz + sj_rr * (ri * qp - rj * q1) + sj_tt * ri * qm + sj_rz * dz * q1 +
                 pi_ij * a);
     if (AxisFix) {
@@ -260,7 +261,7 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, int begin
     const double Bzr = uzij * a;
     const double Bzz = uzij * dz;
     const double Btt = urj * rj * qm;
-    const double gv = gm * IRHO[j];
+    const double gv = gm * IRHO[jj];
     Lrr[l] += gv * Brr; Lrz[l] += gv * Brz; Lzr[l] += gv * Bzr; Lzz[l] += gv * Bzz; Ltt[l] += gv * Btt;
     Grr[l] += gm * Brr; Grz[l] += gm * Brz; Gzr[l] += gm * Bzr; Gzz[l] += gm * Bzz; Gtt[l] += gm * Btt;
     if (Correct) {
@@ -302,15 +303,15 @@ void ring_loop(const pairs::RingIn& in, const pairs::RatesOut& out) {
     const Scratch sc = thread_scratch(in.scratch, in.scratch_stride);
 #pragma omp for schedule(dynamic, 256)
     for (int i = 0; i < in.n; ++i) {
-      const double ri = R[i];
+      const double ri = R[pairs::kPack * i];
       // x = 2 r_i r_j/h² < 32 ⇔ r_j < 16 h²/r_i (r_i ≤ 0: every pair is near).
       const double split = ri > 0.0 ? 0.5 * kNearMax * h * h / ri : 1e300;
       int n_near = 0, n_far = 0;
-      compact(in.index, in.offset[i], in.offset[i + 1], R, Z, ri, Z[i], rc2, split, sc, n_near, n_far);
+      compact(in.index, in.offset[i], in.offset[i + 1], R, Z, ri, Z[pairs::kPack * i], rc2, split, sc, n_near, n_far);
       RingSums S;
       ring_row<false, Viscous, Correct, AxisFix>(C, i, ri, sc, 0, n_near, S);
       ring_row<true, Viscous, Correct, AxisFix>(C, i, ri, sc, sc.row - n_far, sc.row, S);
-      const double si_rr = in.srr[i], si_zz = in.szz[i], si_rz = in.srz[i], si_tt = in.stt[i];
+      const double si_rr = in.srr[pairs::kPack * i], si_zz = in.szz[pairs::kPack * i], si_rz = in.srz[pairs::kPack * i], si_tt = in.stt[pairs::kPack * i];
       if (Correct) {
         solve2(S.Lrr, S.Lrz, S.Rrr, S.Rrz, S.Rzr, S.Rzz);
         solve2(S.Lzr, S.Lzz, S.Zrr, S.Zrz, S.Zzr, S.Zzz);
@@ -322,11 +323,11 @@ void ring_loop(const pairs::RingIn& in, const pairs::RatesOut& out) {
         w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
         const double fix = -w * (si_rr * S.Urr + si_rz * S.Urz + si_tt * S.Utt);
         S.ar += fix;
-        de_fix = -in.ur[i] * fix;  // the correction's work goes to (or comes from) internal energy
+        de_fix = -in.ur[pairs::kPack * i] * fix;  // the correction's work goes to (or comes from) internal energy
       }
       out.ar[i] = S.ar;
       out.az[i] = S.az;
-      out.drho[i] = -in.rho[i] * (S.Lrr + S.Lzz + S.Ltt);
+      out.drho[i] = -in.rho[pairs::kPack * i] * (S.Lrr + S.Lzz + S.Ltt);
       out.de[i] = in.energy ? -(si_rr * S.Grr + si_rz * (S.Grz + S.Gzr) + si_zz * S.Gzz + si_tt * S.Gtt) -
                                   0.5 * S.evis + de_fix
                             : 0.0;
@@ -374,8 +375,8 @@ template <bool Image, bool Wendland, bool Viscous, bool Correct>
 void area_row(const AreaConst& C, int i, const Scratch& sc, int begin, int end, AreaSums& out) {
   constexpr int W = pairs::kPad;
   const double h = C.h, ih = C.ih, gnorm = C.gnorm, alpha = C.alpha, beta = C.beta, eps_h2 = C.eps_h2;
-  const double uri = C.UR[i], uzi = C.UZ[i], rhoi = C.RHO[i], ci = C.CS[i], rti = C.RT[i];
-  const double li_rr = C.SRR[i], li_zz = C.SZZ[i], li_rz = C.SRZ[i], li_ieta = C.IETA[i];
+  const double uri = C.UR[pairs::kPack * i], uzi = C.UZ[pairs::kPack * i], rhoi = C.RHO[pairs::kPack * i], ci = C.CS[pairs::kPack * i], rti = C.RT[pairs::kPack * i];
+  const double li_rr = C.SRR[pairs::kPack * i], li_zz = C.SZZ[pairs::kPack * i], li_rz = C.SRZ[pairs::kPack * i], li_ieta = C.IETA[pairs::kPack * i];
   const double *UR = C.UR, *UZ = C.UZ, *M = C.M, *RHO = C.RHO, *CS = C.CS, *SRR = C.SRR, *SZZ = C.SZZ,
                *SRZ = C.SRZ, *IETA = C.IETA, *AREA = C.AREA, *RT = C.RT;
   const int* js = sc.js;
@@ -388,22 +389,23 @@ void area_row(const AreaConst& C, int i, const Scratch& sc, int begin, int end, 
     for (int l = 0; l < W; ++l) {
       const int k = kb + l;
       const int j = js[k];
+      const int jj = pairs::kPack * j;  // the neighbour's record
       const double dr = DR[k], dz = DZ[k], d2 = D2[k], wt = WT[k];
       const double g = grad_factor<Wendland>(d2, ih, gnorm) * wt;
-      const double gm = g * M[j], ga = g * AREA[j];
-      const double urj = UR[j], uzj = UZ[j];
-      const double lj_ieta = IETA[j];
+      const double gm = g * M[jj], ga = g * AREA[jj];
+      const double urj = UR[jj], uzj = UZ[jj];
+      const double lj_ieta = IETA[jj];
       const double ai_rr = li_rr * lj_ieta, ai_zz = li_zz * lj_ieta, ai_rz = li_rz * lj_ieta;
-      const double aj_rr = SRR[j] * li_ieta, aj_zz = SZZ[j] * li_ieta, aj_rz = SRZ[j] * li_ieta;
+      const double aj_rr = SRR[jj] * li_ieta, aj_zz = SZZ[jj] * li_ieta, aj_rz = SRZ[jj] * li_ieta;
       // Relative velocity: (v_r,i − v_r,j, v_z,ij); against an image (v_r,i + v_r,j, v_z,ij).
       const double ur = Image ? uri + urj : uri - urj, uz = uzi - uzj;
       double pi_ij = 0.0;
       if (Viscous) {
         const double vd = ur * dr + uz * dz;
         const double mu = h * vd / (d2 + eps_h2);
-        const double cbar = 0.5 * (ci + CS[j]);
-        const double rhobar = 0.5 * (rhoi + RHO[j]);
-        const double pi_any = (-alpha * cbar * mu + beta * mu * mu) / rhobar / (M_PI * (rti + RT[j]));
+        const double cbar = 0.5 * (ci + CS[jj]);
+        const double rhobar = 0.5 * (rhoi + RHO[jj]);
+        const double pi_any = (-alpha * cbar * mu + beta * mu * mu) / rhobar / (M_PI * (rti + RT[jj]));
         const bool approach = vd < 0.0;
         pi_ij = approach ? pi_any : 0.0;
         mumax[l] = max_of(mumax[l], approach ? -mu * wt : 0.0);  // padding: wt = 0
@@ -445,7 +447,7 @@ inline int compact_images(const int* idx, int begin, int end, const double* r, c
   int a = 0;
   for (int k = begin; k < end; ++k) {
     const int j = idx[k];
-    const double u = ri + r[j], v = zi - z[j];
+    const double u = ri + r[pairs::kPack * j], v = zi - z[pairs::kPack * j];
     const double q = u * u + v * v;
     sc.js[a] = j; sc.dr[a] = u; sc.dz[a] = v; sc.d2[a] = q; sc.wt[a] = 1.0;
     a += q < rc2;  // branch-free, as compact()
@@ -465,7 +467,7 @@ void area_loop(const pairs::AreaIn& in, const pairs::RatesOut& out) {
     const Scratch sc = thread_scratch(in.scratch, in.scratch_stride);
 #pragma omp for schedule(dynamic, 256)
     for (int i = 0; i < in.n; ++i) {
-      const double ri = in.r[i], zi = in.z[i];
+      const double ri = in.r[pairs::kPack * i], zi = in.z[pairs::kPack * i];
       const int b0 = in.offset[i], b1 = in.offset[i + 1];
       AreaSums S;
       // The neighbours (all in the back sub-row: split_r = −inf), j = i excluded (d = 0).
@@ -492,16 +494,16 @@ void area_loop(const pairs::AreaIn& in, const pairs::RatesOut& out) {
         }
       }
       // Hoop factor κ = (G + η_i S_r)/η_i (difference form; continuum_area.cpp says why).
-      const double rti = in.rt[i], ieta = in.ieta[i], uri = in.ur[i];
+      const double rti = in.rt[pairs::kPack * i], ieta = in.ieta[pairs::kPack * i], uri = in.ur[pairs::kPack * i];
       const bool off_axis = ri >= rti;
       const double kappa = S.G * ieta + S.Sr;
       const double Ltt_raw = off_axis ? uri * kappa : Err;
       double Ltt = off_axis ? uri * kappa : S.Lrr;
       if (Correct && off_axis && S.Mrr > 0.25) Ltt /= S.Mrr;  // a free surface has M_rr ≈ 0.5
-      const double li_rr = in.srr[i], li_zz = in.szz[i], li_rz = in.srz[i], li_tt = in.stt[i];
+      const double li_rr = in.srr[pairs::kPack * i], li_zz = in.szz[pairs::kPack * i], li_rz = in.srz[pairs::kPack * i], li_tt = in.stt[pairs::kPack * i];
       out.ar[i] = S.ar + li_tt * kappa;
       out.az[i] = S.az;
-      out.drho[i] = -in.rho[i] * (S.Lrr + S.Lzz + Ltt);
+      out.drho[i] = -in.rho[pairs::kPack * i] * (S.Lrr + S.Lzz + Ltt);
       out.de[i] = in.energy ? -(li_rr * Err + li_rz * (Erz + Ezr) + li_zz * Ezz + li_tt * Ltt_raw) - 0.5 * S.evis
                             : 0.0;
       out.Drr[i] = S.Lrr;
