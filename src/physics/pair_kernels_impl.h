@@ -74,6 +74,7 @@ inline Bessel3 bessel_near(const double* tab, double x) {
   const double u = x * kNearPerUnit;
   int k = int(u);
   k = k < 0 ? 0 : k;  // x < 0 (a ring a round-off across the axis): the first interval, extrapolated
+  k = k < kNearIntervals ? k : kNearIntervals - 1;  // a skin entry of an in-place row (weight 0)
   const double s = u - k;
   const int c = 8 * k;
   const double i0 = tab[c] + s * (tab[c + 1] + s * (tab[c + 2] + s * tab[c + 3]));
@@ -84,6 +85,7 @@ inline Bessel3 bessel_near(const double* tab, double x) {
 // traffic), 13 terms: the 14th is below 5e-16 of the sum at x = 32 and smaller beyond.
 // c_k(n) = (−1)^k Π_{m=1..k} (4n² − (2m−1)²)/k! (bessel.cpp).
 inline Bessel3 bessel_far(double x) {
+  x = x > 1.0 ? x : 1.0;  // finite for a skin entry of an in-place row (weight 0)
   const double ix = 1.0 / x, t = 0.125 * ix;
   double s0 = 208775990187193.19, s1 = -226930424116514.31;  // k = 12
   s0 = s0 * t + 4735939285909.8643;
@@ -128,6 +130,16 @@ inline Scratch thread_scratch(double* base, int stride) {
   const int row = (stride - 8) / 5;
   return {row, reinterpret_cast<int*>(s), s + row, s + 2 * row, s + 3 * row, s + 4 * row};
 }
+
+// A neighbour row read in place (no compaction): entries [begin, end) of the list, the pair's
+// weight 1 if within reach (and not `skip`), else 0; the last block's lanes past the row's end
+// repeat its last entry with weight 0. Used where a row needs no sorting into kinds.
+struct DirectRow {
+  const int* index;
+  const double *R, *Z;  // the records' r and z
+  double zi, rc2;
+  int skip;
+};
 
 // Pads the sub-row [begin, end) up (forward) or down (backward) to a multiple of kPad pairs with
 // copies of its last pair of weight 0: the vector loops then run whole vectors, every padded
@@ -201,8 +213,9 @@ struct RingConst {
   const double *UR, *UZ, *M, *RHO, *IRHO, *CS, *SRR, *SZZ, *SRZ, *STT;
 };
 
-template <bool Far, bool Viscous, bool Correct, bool AxisFix>
-void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, int begin, int end, RingSums& out) {
+template <bool Far, bool Direct, bool Viscous, bool Correct, bool AxisFix>
+void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, const DirectRow& D, int begin, int end,
+              RingSums& out) {
   const double h = C.h, alpha = C.alpha, beta = C.beta, eps_h2 = C.eps_h2, ih2 = C.ih2, wnorm = C.wnorm;
   const double uri = C.UR[pairs::kPack * i], uzi = C.UZ[pairs::kPack * i], rhoi = C.RHO[pairs::kPack * i], ci = C.CS[pairs::kPack * i];
   const double si_rr = C.SRR[pairs::kPack * i], si_zz = C.SZZ[pairs::kPack * i], si_rz = C.SRZ[pairs::kPack * i];
@@ -221,13 +234,26 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, int begin
 #pragma omp simd
   for (int l = 0; l < W; ++l) {
     const int k = kb + l;
-    const int j = js[k];
+    int j;
+    double dr, dz, d2, wt;
+    if (Direct) {
+      const int kk = k < end ? k : end - 1;
+      j = D.index[kk];
+      dr = ri - D.R[pairs::kPack * j];
+      dz = D.zi - D.Z[pairs::kPack * j];
+      d2 = dr * dr + dz * dz;
+      wt = (k < end) & (d2 < D.rc2) & (j != D.skip) ? 1.0 : 0.0;
+    } else {
+      j = js[k];
+      dr = DR[k];
+      dz = DZ[k];
+      d2 = D2[k];
+      wt = WT[k];
+    }
     const int jj = pairs::kPack * j;  // the neighbour's record
-    const double dr = DR[k], dz = DZ[k], d2 = D2[k];
     const double rj = ri - dr;
     const double x = 2.0 * ri * rj * ih2;
     const Bessel3 b3 = Far ? bessel_far(x) : bessel_near(C.tab, x);
-    const double wt = WT[k];
     const double w = exp_neg(-d2 * ih2) * b3.i0 * wnorm * wt;
     const double g = 2.0 * w * ih2;
     const double q1 = b3.q1, qp = 0.5 * (1.0 + b3.q2), qm = 0.5 * (1.0 - b3.q2);
@@ -306,11 +332,21 @@ void ring_loop(const pairs::RingIn& in, const pairs::RatesOut& out) {
       const double ri = R[pairs::kPack * i];
       // x = 2 r_i r_j/h² < 32 ⇔ r_j < 16 h²/r_i (r_i ≤ 0: every pair is near).
       const double split = ri > 0.0 ? 0.5 * kNearMax * h * h / ri : 1e300;
-      int n_near = 0, n_far = 0;
-      compact(in.index, in.offset[i], in.offset[i + 1], R, Z, ri, Z[pairs::kPack * i], rc2, split, sc, n_near, n_far);
+      const int b0 = in.offset[i], b1 = in.offset[i + 1];
+      const DirectRow D{in.index, R, Z, Z[pairs::kPack * i], rc2, -1};
       RingSums S;
-      ring_row<false, Viscous, Correct, AxisFix>(C, i, ri, sc, 0, n_near, S);
-      ring_row<true, Viscous, Correct, AxisFix>(C, i, ri, sc, sc.row - n_far, sc.row, S);
+      // Pairs within reach have r_j ∈ (r_i − rc, r_i + rc): a row wholly on one side of the
+      // split is summed in place; a row across it is compacted into its two kinds.
+      if (ri - rc >= split) {
+        ring_row<true, true, Viscous, Correct, AxisFix>(C, i, ri, sc, D, b0, b1, S);
+      } else if (ri + rc < split) {
+        ring_row<false, true, Viscous, Correct, AxisFix>(C, i, ri, sc, D, b0, b1, S);
+      } else {
+        int n_near = 0, n_far = 0;
+        compact(in.index, b0, b1, R, Z, ri, Z[pairs::kPack * i], rc2, split, sc, n_near, n_far);
+        ring_row<false, false, Viscous, Correct, AxisFix>(C, i, ri, sc, D, 0, n_near, S);
+        ring_row<true, false, Viscous, Correct, AxisFix>(C, i, ri, sc, D, sc.row - n_far, sc.row, S);
+      }
       const double si_rr = in.srr[pairs::kPack * i], si_zz = in.szz[pairs::kPack * i], si_rz = in.srz[pairs::kPack * i], si_tt = in.stt[pairs::kPack * i];
       if (Correct) {
         solve2(S.Lrr, S.Lrz, S.Rrr, S.Rrz, S.Rzr, S.Rzz);
@@ -371,8 +407,8 @@ struct AreaSums {
 
 // The sums of particle i over its compacted pairs [begin, end): the neighbours themselves
 // (Image = false, dr = r_i − r_j) or their images at (−r_j, z_j) (Image = true, dr = r_i + r_j).
-template <bool Image, bool Wendland, bool Viscous, bool Correct>
-void area_row(const AreaConst& C, int i, const Scratch& sc, int begin, int end, AreaSums& out) {
+template <bool Image, bool Direct, bool Wendland, bool Viscous, bool Correct>
+void area_row(const AreaConst& C, int i, const Scratch& sc, const DirectRow& D, int begin, int end, AreaSums& out) {
   constexpr int W = pairs::kPad;
   const double h = C.h, ih = C.ih, gnorm = C.gnorm, alpha = C.alpha, beta = C.beta, eps_h2 = C.eps_h2;
   const double uri = C.UR[pairs::kPack * i], uzi = C.UZ[pairs::kPack * i], rhoi = C.RHO[pairs::kPack * i], ci = C.CS[pairs::kPack * i], rti = C.RT[pairs::kPack * i];
@@ -388,9 +424,23 @@ void area_row(const AreaConst& C, int i, const Scratch& sc, int begin, int end, 
 #pragma omp simd
     for (int l = 0; l < W; ++l) {
       const int k = kb + l;
-      const int j = js[k];
+      int j;
+      double dr, dz, d2, wt;
+      if (Direct) {
+        const int kk = k < end ? k : end - 1;
+        j = D.index[kk];
+        dr = C.R[pairs::kPack * i] - D.R[pairs::kPack * j];
+        dz = D.zi - D.Z[pairs::kPack * j];
+        d2 = dr * dr + dz * dz;
+        wt = (k < end) & (d2 < D.rc2) & (j != D.skip) ? 1.0 : 0.0;
+      } else {
+        j = js[k];
+        dr = DR[k];
+        dz = DZ[k];
+        d2 = D2[k];
+        wt = WT[k];
+      }
       const int jj = pairs::kPack * j;  // the neighbour's record
-      const double dr = DR[k], dz = DZ[k], d2 = D2[k], wt = WT[k];
       const double g = grad_factor<Wendland>(d2, ih, gnorm) * wt;
       const double gm = g * M[jj], ga = g * AREA[jj];
       const double urj = UR[jj], uzj = UZ[jj];
@@ -470,14 +520,13 @@ void area_loop(const pairs::AreaIn& in, const pairs::RatesOut& out) {
       const double ri = in.r[pairs::kPack * i], zi = in.z[pairs::kPack * i];
       const int b0 = in.offset[i], b1 = in.offset[i + 1];
       AreaSums S;
-      // The neighbours (all in the back sub-row: split_r = −inf), j = i excluded (d = 0).
-      int n_near = 0, n_far = 0;
-      compact(in.index, b0, b1, in.r, in.z, ri, zi, rc2, -1e300, sc, n_near, n_far, i);
-      area_row<false, Wendland, Viscous, Correct>(C, i, sc, sc.row - n_far, sc.row, S);
+      // The neighbours, in place, j = i excluded (d = 0).
+      const DirectRow D{in.index, in.r, in.z, zi, rc2, i};
+      area_row<false, true, Wendland, Viscous, Correct>(C, i, sc, D, b0, b1, S);
       // The images, only within reach of the axis (their distance is at least r_i).
       if (ri * ri < rc2) {
         const int n_img = compact_images(in.index, b0, b1, in.r, in.z, ri, zi, rc2, sc);
-        area_row<true, Wendland, Viscous, Correct>(C, i, sc, 0, n_img, S);
+        area_row<true, false, Wendland, Viscous, Correct>(C, i, sc, D, 0, n_img, S);
       }
       // The raw sums for the energy equation (dual to the pair forces).
       const double Err = S.Lrr, Erz = S.Lrz, Ezr = S.Lzr, Ezz = S.Lzz;
