@@ -260,8 +260,11 @@ PairWorkspace& workspace() {
 // Fields of the particle records (pair_kernels.h): one set for both formulations.
 enum Field { kR, kZ, kUr, kUz, kM, kRho, kIrho, kCs, kSrr, kSzz, kSrz, kStt, kIeta, kArea, kRt };
 
-void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
-  PairWorkspace& w = workspace();
+// Fills the records (the stresses as σ/ρ^rho_power, compression-positive; `extra(q, i)` adds a
+// formulation's own fields) and the inputs both loops share.
+template <class Extra>
+double* fill_inputs(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm, int rho_power,
+                    Extra extra, PairWorkspace& w, pairs::PairIn& in) {
   const int n = int(ps.size());
   w.pack.resize(std::size_t(pairs::kPack) * std::size_t(n));
   double* P = w.pack.data();
@@ -269,28 +272,38 @@ void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
   for (int i = 0; i < n; ++i) {
     double* q = P + std::size_t(pairs::kPack) * std::size_t(i);
     q[kR] = ps.x[i][0]; q[kZ] = ps.x[i][1]; q[kUr] = ps.v[i][0]; q[kUz] = ps.v[i][1];
-    q[kM] = ps.m[i]; q[kRho] = ps.rho[i]; q[kIrho] = 1.0 / ps.rho[i]; q[kCs] = ps.cs[i];
-    // σ/ρ² per particle (compression-positive).
-    const double ir2 = 1.0 / (ps.rho[i] * ps.rho[i]);
+    q[kM] = ps.m[i]; q[kRho] = ps.rho[i]; q[kCs] = ps.cs[i];
+    const double s = rho_power == 2 ? 1.0 / (ps.rho[i] * ps.rho[i]) : 1.0 / ps.rho[i];
     const Sym4& S = ps.S[i];
-    q[kSrr] = (ps.p[i] - S.rr) * ir2; q[kSzz] = (ps.p[i] - S.zz) * ir2;
-    q[kSrz] = -S.rz * ir2;            q[kStt] = (ps.p[i] - S.tt) * ir2;
+    q[kSrr] = (ps.p[i] - S.rr) * s; q[kSzz] = (ps.p[i] - S.zz) * s;
+    q[kSrz] = -S.rz * s;            q[kStt] = (ps.p[i] - S.tt) * s;
+    extra(q, i);
   }
-  pairs::RingIn in;
   in.n = n;
   in.offset = nl.offset.data();
   in.index = nl.index.data();
   in.r = P + kR; in.z = P + kZ; in.ur = P + kUr; in.uz = P + kUz; in.m = P + kM;
-  in.rho = P + kRho; in.irho = P + kIrho; in.cs = P + kCs;
+  in.rho = P + kRho; in.cs = P + kCs;
   in.srr = P + kSrr; in.szz = P + kSzz; in.srz = P + kSrz; in.stt = P + kStt;
-  in.h = prm.h; in.cutoff = prm.cutoff; in.alpha = prm.alpha; in.beta = prm.beta;
+  in.h = prm.h; in.alpha = prm.alpha; in.beta = prm.beta;
   in.energy = prm.energy;
   in.correct = prm.correct_gradient;
-  in.axis_fix = prm.axis_correction;
-  in.bessel = bessel::tables().near;
   in.scratch_stride = w.make_scratch(nl, n);
   in.scratch = w.scratch.data();
-  const pairs::RatesOut out = w.outputs(n);
+  return P;
+}
+
+// The ring kernel: σ/ρ² and 1/ρ.
+void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
+  PairWorkspace& w = workspace();
+  pairs::RingIn in;
+  const double* P = fill_inputs(
+      ps, nl, prm, 2, [&](double* q, int i) { q[kIrho] = 1.0 / ps.rho[i]; }, w, in);
+  in.irho = P + kIrho;
+  in.cutoff = prm.cutoff;
+  in.axis_fix = prm.axis_correction;
+  in.bessel = bessel::tables().near;
+  const pairs::RatesOut out = w.outputs(ps.size());
   switch (active_isa()) {
     case Isa::x86_64_v4: isa_x86_64_v4::ring_rates(in, out); break;
     case Isa::x86_64_v3: isa_x86_64_v3::ring_rates(in, out); break;
@@ -302,37 +315,16 @@ void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
 // The area-weighted formulation (continuum_area.cpp): s = σ/ρ, 1/η with η = 2π r̃ ρ, A = m/η, r̃.
 void area_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& prm) {
   PairWorkspace& w = workspace();
-  const int n = int(ps.size());
-  w.pack.resize(std::size_t(pairs::kPack) * std::size_t(n));
-  double* P = w.pack.data();
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    double* q = P + std::size_t(pairs::kPack) * std::size_t(i);
-    q[kR] = ps.x[i][0]; q[kZ] = ps.x[i][1]; q[kUr] = ps.v[i][0]; q[kUz] = ps.v[i][1];
-    q[kM] = ps.m[i]; q[kRho] = ps.rho[i]; q[kCs] = ps.cs[i];
+  pairs::AreaIn in;
+  auto hoop = [&](double* q, int i) {
     const double rt = std::max(ps.x[i][0], 0.25 * ps.spacing[i]);
     const double ieta = 1.0 / (2.0 * M_PI * rt * ps.rho[i]);
-    const double irho = 1.0 / ps.rho[i];
-    const Sym4& S = ps.S[i];
-    q[kSrr] = (ps.p[i] - S.rr) * irho; q[kSzz] = (ps.p[i] - S.zz) * irho;
-    q[kSrz] = -S.rz * irho;            q[kStt] = (ps.p[i] - S.tt) * irho;
     q[kIeta] = ieta; q[kArea] = ps.m[i] * ieta; q[kRt] = rt;
-  }
-  pairs::AreaIn in;
-  in.n = n;
-  in.offset = nl.offset.data();
-  in.index = nl.index.data();
-  in.r = P + kR; in.z = P + kZ; in.ur = P + kUr; in.uz = P + kUz; in.m = P + kM;
-  in.rho = P + kRho; in.cs = P + kCs;
-  in.srr = P + kSrr; in.szz = P + kSzz; in.srz = P + kSrz; in.stt = P + kStt;
+  };
+  const double* P = fill_inputs(ps, nl, prm, 1, hoop, w, in);
   in.ieta = P + kIeta; in.area = P + kArea; in.rt = P + kRt;
-  in.h = prm.h; in.alpha = prm.alpha; in.beta = prm.beta;
-  in.energy = prm.energy;
-  in.correct = prm.correct_gradient;
   in.wendland = prm.kernel == KernelType::wendland_c2;
-  in.scratch_stride = w.make_scratch(nl, n);
-  in.scratch = w.scratch.data();
-  const pairs::RatesOut out = w.outputs(n);
+  const pairs::RatesOut out = w.outputs(ps.size());
   switch (active_isa()) {
     case Isa::x86_64_v4: isa_x86_64_v4::area_rates(in, out); break;
     case Isa::x86_64_v3: isa_x86_64_v3::area_rates(in, out); break;

@@ -37,38 +37,37 @@ namespace pairs {
 // below points at its field in particle 0's record, and particle j's is at [kPack·j].
 constexpr int kPack = 16;
 
-// Inputs of the ring-kernel rates loop (axisymmetric, Gaussian ring kernel). Per particle:
-struct RingIn {
+// Inputs both loops take. Per particle (σ/ρ² for the ring kernel, σ/ρ for the area-weighted
+// formulation, compression-positive):
+struct PairIn {
   int n = 0;
   const int* offset = nullptr;  // neighbour list (compressed rows, full: each pair from both sides)
   const int* index = nullptr;
-  const double *r, *z, *ur, *uz, *m, *rho, *irho, *cs;
-  const double *srr, *szz, *srz, *stt;  // σ/ρ², compression-positive
-  double h, cutoff, alpha, beta;
-  bool energy, correct, axis_fix;
+  const double *r, *z, *ur, *uz, *m, *rho, *cs;
+  const double *srr, *szz, *srz, *stt;
+  double h, alpha, beta;
+  bool energy, correct;
+  double* scratch;     // per thread: scratch_doubles(longest row) doubles
+  int scratch_stride;  // doubles a thread
+};
+
+// The ring-kernel rates loop (axisymmetric, Gaussian ring kernel).
+struct RingIn : PairIn {
+  const double* irho;  // 1/ρ per particle
+  double cutoff;
+  bool axis_fix;
   const double* bessel;  // bessel::tables(): near intervals, then far ones
-  double* scratch;       // per thread: scratch_doubles(longest row) doubles
-  int scratch_stride;    // doubles a thread
+};
+
+// The area-weighted loop (axisymmetric, compact 2D kernel with hoop terms).
+struct AreaIn : PairIn {
+  const double *ieta, *area, *rt;  // 1/η, A = m/η, r̃ per particle
+  bool wendland;                   // else the cubic spline
 };
 
 // Outputs, per particle.
 struct RatesOut {
   double *ar, *az, *drho, *de, *Drr, *Dzz, *Drz, *Dtt, *spin, *mu_max;
-};
-
-// Inputs of the area-weighted loop (axisymmetric, compact 2D kernel with hoop terms).
-struct AreaIn {
-  int n = 0;
-  const int* offset = nullptr;
-  const int* index = nullptr;
-  const double *r, *z, *ur, *uz, *m, *rho, *cs;
-  const double *srr, *szz, *srz, *stt;  // σ/ρ, compression-positive
-  const double *ieta, *area, *rt;       // 1/η, A = m/η, r̃
-  double h, alpha, beta;
-  bool energy, correct;
-  bool wendland;  // else the cubic spline
-  double* scratch;
-  int scratch_stride;
 };
 
 // Doubles of per-thread scratch the loops need for a list whose longest row is `max_row`: five

@@ -141,6 +141,24 @@ struct DirectRow {
   int skip;
 };
 
+// Pair k of a row: its neighbour, separation and weight, from the compacted scratch or
+// (Direct) from the list in place.
+struct PairAt {
+  int j;
+  double dr, dz, d2, wt;
+};
+template <bool Direct>
+inline PairAt pair_at(const Scratch& sc, const DirectRow& D, double ri, int k, int end) {
+  if (Direct) {
+    const int kk = k < end ? k : end - 1;
+    const int j = D.index[kk];
+    const double dr = ri - D.R[pairs::kPack * j], dz = D.zi - D.Z[pairs::kPack * j];
+    const double d2 = dr * dr + dz * dz;
+    return {j, dr, dz, d2, (k < end) & (d2 < D.rc2) & (j != D.skip) ? 1.0 : 0.0};
+  }
+  return {sc.js[k], sc.dr[k], sc.dz[k], sc.d2[k], sc.wt[k]};
+}
+
 // Pads the sub-row [begin, end) up (forward) or down (backward) to a multiple of kPad pairs with
 // copies of its last pair of weight 0: the vector loops then run whole vectors, every padded
 // lane computes finite values from a real geometry, and the weight removes it from every sum.
@@ -221,8 +239,6 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, const Dir
   const double si_rr = C.SRR[pairs::kPack * i], si_zz = C.SZZ[pairs::kPack * i], si_rz = C.SRZ[pairs::kPack * i];
   const double *UR = C.UR, *UZ = C.UZ, *M = C.M, *RHO = C.RHO, *IRHO = C.IRHO, *CS = C.CS, *SRR = C.SRR,
                *SZZ = C.SZZ, *SRZ = C.SRZ, *STT = C.STT;
-  const int* js = sc.js;
-  const double *DR = sc.dr, *DZ = sc.dz, *D2 = sc.d2, *WT = sc.wt;
   constexpr int W = pairs::kPad;
   alignas(64) double ar[W]{}, az[W]{}, evis[W]{}, mumax[W]{};
   alignas(64) double Lrr[W]{}, Lrz[W]{}, Lzr[W]{}, Lzz[W]{}, Ltt[W]{};
@@ -233,23 +249,9 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, const Dir
   for (int kb = begin; kb < end; kb += W) {
 #pragma omp simd
   for (int l = 0; l < W; ++l) {
-    const int k = kb + l;
-    int j;
-    double dr, dz, d2, wt;
-    if (Direct) {
-      const int kk = k < end ? k : end - 1;
-      j = D.index[kk];
-      dr = ri - D.R[pairs::kPack * j];
-      dz = D.zi - D.Z[pairs::kPack * j];
-      d2 = dr * dr + dz * dz;
-      wt = (k < end) & (d2 < D.rc2) & (j != D.skip) ? 1.0 : 0.0;
-    } else {
-      j = js[k];
-      dr = DR[k];
-      dz = DZ[k];
-      d2 = D2[k];
-      wt = WT[k];
-    }
+    const PairAt pa = pair_at<Direct>(sc, D, ri, kb + l, end);
+    const int j = pa.j;
+    const double dr = pa.dr, dz = pa.dz, d2 = pa.d2, wt = pa.wt;
     const int jj = pairs::kPack * j;  // the neighbour's record
     const double rj = ri - dr;
     const double x = 2.0 * ri * rj * ih2;
@@ -415,31 +417,15 @@ void area_row(const AreaConst& C, int i, const Scratch& sc, const DirectRow& D, 
   const double li_rr = C.SRR[pairs::kPack * i], li_zz = C.SZZ[pairs::kPack * i], li_rz = C.SRZ[pairs::kPack * i], li_ieta = C.IETA[pairs::kPack * i];
   const double *UR = C.UR, *UZ = C.UZ, *M = C.M, *RHO = C.RHO, *CS = C.CS, *SRR = C.SRR, *SZZ = C.SZZ,
                *SRZ = C.SRZ, *IETA = C.IETA, *AREA = C.AREA, *RT = C.RT;
-  const int* js = sc.js;
-  const double *DR = sc.dr, *DZ = sc.dz, *D2 = sc.d2, *WT = sc.wt;
   alignas(64) double ar[W]{}, az[W]{}, evis[W]{}, mumax[W]{};
   alignas(64) double Lrr[W]{}, Lrz[W]{}, Lzr[W]{}, Lzz[W]{};
   alignas(64) double Mrr[W]{}, Mrz[W]{}, Mzz[W]{}, G[W]{}, Sr[W]{};
   for (int kb = begin; kb < end; kb += W) {
 #pragma omp simd
     for (int l = 0; l < W; ++l) {
-      const int k = kb + l;
-      int j;
-      double dr, dz, d2, wt;
-      if (Direct) {
-        const int kk = k < end ? k : end - 1;
-        j = D.index[kk];
-        dr = C.R[pairs::kPack * i] - D.R[pairs::kPack * j];
-        dz = D.zi - D.Z[pairs::kPack * j];
-        d2 = dr * dr + dz * dz;
-        wt = (k < end) & (d2 < D.rc2) & (j != D.skip) ? 1.0 : 0.0;
-      } else {
-        j = js[k];
-        dr = DR[k];
-        dz = DZ[k];
-        d2 = D2[k];
-        wt = WT[k];
-      }
+      const PairAt pa = pair_at<Direct>(sc, D, C.R[pairs::kPack * i], kb + l, end);
+      const int j = pa.j;
+      const double dr = pa.dr, dz = pa.dz, d2 = pa.d2, wt = pa.wt;
       const int jj = pairs::kPack * j;  // the neighbour's record
       const double g = grad_factor<Wendland>(d2, ih, gnorm) * wt;
       const double gm = g * M[jj], ga = g * AREA[jj];
