@@ -42,7 +42,7 @@ option(CSPH_VEC_REPORT "Print the compiler's vectorisation report for the pair l
 set(CSPH_ISA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/physics/isa)
 set(CSPH_ISA_COMMON -fno-math-errno -fno-trapping-math)
 if(CSPH_VEC_REPORT)
-  list(APPEND CSPH_ISA_COMMON -fopt-info-vec-optimized -fopt-info-vec-missed=${CMAKE_BINARY_DIR}/vec_missed.txt)
+  list(APPEND CSPH_ISA_COMMON -fopt-info-vec-optimized)
 endif()
 set_source_files_properties(${CSPH_ISA_DIR}/pair_kernels_portable.cpp PROPERTIES COMPILE_OPTIONS "${CSPH_ISA_COMMON}")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
