@@ -1,5 +1,9 @@
-// Fused SPH pair loop for the continuum equations (see continuum.h; method.md §1, §3).
+// The continuum equations' rates (see continuum.h; method.md §1, §3): the fused scalar pair
+// loop (plane strain, and the ring kernel's reference), and the inputs and dispatch of the
+// vectorised axisymmetric loops (pair_kernels.h).
 #include "physics/continuum.h"
+
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +14,6 @@
 #include "kernel/gaussian_ring.h"
 #include "kernel/wendland_c2.h"
 #include "physics/pair_kernels.h"
-
-#include <omp.h>
 
 namespace csph {
 
@@ -218,8 +220,8 @@ void plane_density(const ParticleSet& ps, const NeighborList& nl, const Continuu
 
 namespace {
 
-// The particle fields the vectorised loops read, as plain arrays, and their outputs; kept from
-// step to step (one per calling thread) so that nothing is allocated per step.
+// The particle records the vectorised loops read, their outputs and their per-thread scratch;
+// kept from step to step (one per calling thread) so that nothing is allocated per step.
 struct PairWorkspace {
   std::vector<double> pack;  // pairs::kPack doubles a particle (pair_kernels.h)
   std::vector<double> ar, az, drho, de, Drr, Dzz, Drz, Dtt, spin, mu_max;
@@ -230,7 +232,7 @@ struct PairWorkspace {
     return {ar.data(), az.data(), drho.data(), de.data(), Drr.data(), Dzz.data(), Drz.data(), Dtt.data(),
             spin.data(), mu_max.data()};
   }
-  // Per-thread scratch for the compacted neighbour rows; returns the stride.
+  // Per-thread scratch for the rows that are compacted; returns the stride.
   int make_scratch(const NeighborList& nl, int n) {
     int row = 0;
     for (int i = 0; i < n; ++i) row = std::max(row, nl.offset[i + 1] - nl.offset[i]);
