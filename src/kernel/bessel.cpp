@@ -8,7 +8,6 @@
 namespace csph::bessel {
 namespace {
 
-constexpr double kTableMax = kNearMax;
 constexpr int kNearIntervals = int(kNearMax) * kNearPerUnit;
 
 // Power series In(x) = Σ_k (x/2)^{2k+n} / (k! (k+n)!), all terms positive: no cancellation.
@@ -140,7 +139,7 @@ const Tables& tables() {
 
 Scaled reference(double x) {
   if (x < 0.0) x = 0.0;
-  if (x > kTableMax + 4.0 / kNearPerUnit) return asymptotic(x);
+  if (x > kNearMax + 4.0 / kNearPerUnit) return asymptotic(x);
   const double i0 = series_scaled(0, x);
   return {i0, series_scaled(1, x) / i0, series_scaled(2, x) / i0};
 }

@@ -259,6 +259,16 @@ PairWorkspace& workspace() {
   return w;
 }
 
+// Of one loop's three builds, the one for the active instruction set.
+template <class Loop>
+Loop on_active_isa(Loop portable, Loop v3, Loop v4) {
+  switch (active_isa()) {
+    case Isa::x86_64_v4: return v4;
+    case Isa::x86_64_v3: return v3;
+    default: return portable;
+  }
+}
+
 // Fields of the particle records (pair_kernels.h): one set for both formulations.
 enum Field { kR, kZ, kUr, kUz, kM, kRho, kIrho, kCs, kSrr, kSzz, kSrz, kStt, kIeta, kArea, kRt };
 
@@ -305,12 +315,7 @@ void ring_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
   in.cutoff = prm.cutoff;
   in.axis_fix = prm.axis_correction;
   in.bessel = bessel::tables().near;
-  const pairs::RatesOut out = w.outputs(ps.size());
-  switch (active_isa()) {
-    case Isa::x86_64_v4: isa_x86_64_v4::ring_rates(in, out); break;
-    case Isa::x86_64_v3: isa_x86_64_v3::ring_rates(in, out); break;
-    default: isa_portable::ring_rates(in, out); break;
-  }
+  on_active_isa(isa_portable::ring_rates, isa_x86_64_v3::ring_rates, isa_x86_64_v4::ring_rates)(in, w.outputs(ps.size()));
   w.store(ps);
 }
 
@@ -326,12 +331,7 @@ void area_rates(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
   const double* P = fill_inputs(ps, nl, prm, 1, hoop, w, in);
   in.ieta = P + kIeta; in.area = P + kArea; in.rt = P + kRt;
   in.wendland = prm.kernel == KernelType::wendland_c2;
-  const pairs::RatesOut out = w.outputs(ps.size());
-  switch (active_isa()) {
-    case Isa::x86_64_v4: isa_x86_64_v4::area_rates(in, out); break;
-    case Isa::x86_64_v3: isa_x86_64_v3::area_rates(in, out); break;
-    default: isa_portable::area_rates(in, out); break;
-  }
+  on_active_isa(isa_portable::area_rates, isa_x86_64_v3::area_rates, isa_x86_64_v4::area_rates)(in, w.outputs(ps.size()));
   w.store(ps);
 }
 

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "physics/pair_kernels.h"
 
@@ -121,6 +122,18 @@ inline Bessel3 bessel_far(double x) {
 
 inline double max_of(double a, double b) { return a > b ? a : b; }
 
+// The lanes of a block accumulator, added (or maxed) in lane order.
+inline double lane_sum(const double* v) {
+  double t = 0.0;
+  for (int l = 0; l < pairs::kPad; ++l) t += v[l];
+  return t;
+}
+inline double lane_max(const double* v) {
+  double t = v[0];
+  for (int l = 1; l < pairs::kPad; ++l) t = max_of(t, v[l]);
+  return t;
+}
+
 // Scratch of one thread: the compacted pairs' neighbour index (as ints in the first block), dr,
 // dz, d² and weight (1; 0 for the padding).
 struct Scratch {
@@ -208,7 +221,8 @@ inline void compact(const int* idx, int begin, int end, const double* r, const d
   pad(sc, sc.row - 1, n_far, -1);
 }
 
-// (L_ar, L_az) ← (L_ar, L_az)·M⁻¹, skipped where M is near-singular.
+// (L_ar, L_az) ← (L_ar, L_az)·M⁻¹, skipped where M is near-singular: the reference loop's `solve`
+// (continuum.cpp), repeated because these units may not share another file's inline code.
 inline void solve2(double& lr, double& lz, double m00, double m01, double m10, double m11) {
   const double det = m00 * m11 - m01 * m10;
   const double tr = 0.5 * (m00 + m11);
@@ -304,13 +318,9 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, const Dir
     if (Viscous) evis[l] += gm * pi_ij * (uri * a - urj * b + uzij * dz);
   }
   }
-  // Lanes summed in a fixed order: the same sums on every instruction set.
-  auto sum = [](const double* v) {
-    double t = 0.0;
-    for (int l = 0; l < W; ++l) t += v[l];
-    return t;
-  };
-  for (int l = 0; l < W; ++l) out.mumax = max_of(out.mumax, mumax[l]);
+  // Lanes summed in a fixed order (lane_sum): the same sums on every instruction set.
+  out.mumax = max_of(out.mumax, lane_max(mumax));
+  auto sum = lane_sum;
   out.ar += sum(ar); out.az += sum(az); out.evis += sum(evis);
   out.Lrr += sum(Lrr); out.Lrz += sum(Lrz); out.Lzr += sum(Lzr); out.Lzz += sum(Lzz); out.Ltt += sum(Ltt);
   out.Grr += sum(Grr); out.Grz += sum(Grz); out.Gzr += sum(Gzr); out.Gzz += sum(Gzz); out.Gtt += sum(Gtt);
@@ -467,12 +477,8 @@ void area_row(const AreaConst& C, int i, const Scratch& sc, const DirectRow& D, 
       Sr[l] += ga * dr;
     }
   }
-  auto sum = [](const double* v) {
-    double t = 0.0;
-    for (int l = 0; l < W; ++l) t += v[l];
-    return t;
-  };
-  for (int l = 0; l < W; ++l) out.mumax = max_of(out.mumax, mumax[l]);
+  out.mumax = max_of(out.mumax, lane_max(mumax));
+  auto sum = lane_sum;
   out.ar += sum(ar); out.az += sum(az); out.evis += sum(evis);
   out.Lrr += sum(Lrr); out.Lrz += sum(Lrz); out.Lzr += sum(Lzr); out.Lzz += sum(Lzz);
   if (Correct) { out.Mrr += sum(Mrr); out.Mrz += sum(Mrz); out.Mzz += sum(Mzz); }
@@ -554,37 +560,25 @@ void area_loop(const pairs::AreaIn& in, const pairs::RatesOut& out) {
   }
 }
 
+// Calls f with the three run-time flags as compile-time constants (std::bool_constant), so that
+// each combination is its own instantiation of a loop with the branches folded away.
+template <class F>
+void with_flags(bool a, bool b, bool c, F f) {
+  auto third = [&](auto A, auto B) { c ? f(A, B, std::true_type{}) : f(A, B, std::false_type{}); };
+  auto second = [&](auto A) { b ? third(A, std::true_type{}) : third(A, std::false_type{}); };
+  a ? second(std::true_type{}) : second(std::false_type{});
+}
+
 }  // namespace
 
 void ring_rates(const pairs::RingIn& in, const pairs::RatesOut& out) {
-  const bool v = in.alpha > 0.0 || in.beta > 0.0;
-  const int key = (v ? 4 : 0) + (in.correct ? 2 : 0) + (in.axis_fix ? 1 : 0);
-  switch (key) {
-    case 0: ring_loop<false, false, false>(in, out); break;
-    case 1: ring_loop<false, false, true>(in, out); break;
-    case 2: ring_loop<false, true, false>(in, out); break;
-    case 3: ring_loop<false, true, true>(in, out); break;
-    case 4: ring_loop<true, false, false>(in, out); break;
-    case 5: ring_loop<true, false, true>(in, out); break;
-    case 6: ring_loop<true, true, false>(in, out); break;
-    default: ring_loop<true, true, true>(in, out); break;
-  }
+  with_flags(in.alpha > 0.0 || in.beta > 0.0, in.correct, in.axis_fix,
+             [&](auto viscous, auto correct, auto axis_fix) { ring_loop<viscous(), correct(), axis_fix()>(in, out); });
 }
 
 void area_rates(const pairs::AreaIn& in, const pairs::RatesOut& out) {
-  const bool v = in.alpha > 0.0 || in.beta > 0.0;
-  const int key = (in.wendland ? 4 : 0) + (v ? 2 : 0) + (in.correct ? 1 : 0);
-  switch (key) {
-    case 0: area_loop<false, false, false>(in, out); break;
-    case 1: area_loop<false, false, true>(in, out); break;
-    case 2: area_loop<false, true, false>(in, out); break;
-    case 3: area_loop<false, true, true>(in, out); break;
-    case 4: area_loop<true, false, false>(in, out); break;
-    case 5: area_loop<true, false, true>(in, out); break;
-    case 6: area_loop<true, true, false>(in, out); break;
-    default: area_loop<true, true, true>(in, out); break;
-  }
+  with_flags(in.wendland, in.alpha > 0.0 || in.beta > 0.0, in.correct,
+             [&](auto wendland, auto viscous, auto correct) { area_loop<wendland(), viscous(), correct()>(in, out); });
 }
-
 
 }  // namespace csph::CSPH_ISA_NS
