@@ -239,6 +239,7 @@ struct PanelBase {
 
   PanelBase() {
     ren->SetBackground(1.0, 1.0, 1.0);
+    ren->SetErase(false);  // the window's backdrop clears it (FrameRenderer::Impl)
     ren->AddActor2D(label);
     vtkNew<vtkCoordinate> viewport_coords;
     viewport_coords->SetCoordinateSystemToViewport();
@@ -537,44 +538,44 @@ bool mirrored(const Snapshot& snap, const FrameSpec& spec) {
   return spec.mirror_axis && snap.geometry == Geometry::axisymmetric;
 }
 
-struct FrameRenderer::Impl {
-  OffscreenWindow window;
-  vtkNew<vtkLookupTable> lut;
-  std::vector<std::unique_ptr<ParticlePanel>> panels;
-  std::vector<std::unique_ptr<RevolvedPanel>> revolved;
-  std::unique_ptr<PhotoView> photo;
-  bool last_revolved = false;
-  vtkNew<vtkRenderer> bar_ren;
-  vtkNew<vtkScalarBarActor> bar;
-  vtkNew<vtkDoubleArray> tick_values;  // colour-bar labels at round numbers
-  std::vector<vtkRenderer*> attached;  // renderers currently in the window, in order
+// A colour bar in a strip of its own, one per field a renderer draws: the frames of a run
+// alternate between fields, and a bar restyled at every frame would rebuild its labels (FreeType)
+// and textures every time (about a seventh of a frame's time).
+struct ColourBar {
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkScalarBarActor> actor;
+  vtkNew<vtkLookupTable> lut;          // a copy of the panels' table, taken when it changes
+  vtkNew<vtkDoubleArray> tick_values;  // labels at round numbers
+  std::string styled;                  // what the bar was last styled for
 
-  Impl(int w, int h) : window(w, h) {
-    bar_ren->SetBackground(1.0, 1.0, 1.0);
-    bar->SetLookupTable(lut);
-    bar->SetOrientationToVertical();
-    bar->SetNumberOfLabels(5);
-    bar->SetLabelFormat("%.4g");
-    bar->UnconstrainedFontSizeOn();
-    bar->SetDrawFrame(false);
-    bar->SetDrawBackground(false);
-    bar->SetTextPositionToSucceedScalarBar();
-    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar_ren->AddActor2D(bar);
+  ColourBar() {
+    ren->SetBackground(1.0, 1.0, 1.0);
+    ren->SetErase(false);  // the window's backdrop clears it (FrameRenderer::Impl)
+    actor->SetLookupTable(lut);
+    actor->SetOrientationToVertical();
+    actor->SetNumberOfLabels(5);
+    actor->SetLabelFormat("%.4g");
+    actor->UnconstrainedFontSizeOn();
+    actor->SetDrawFrame(false);
+    actor->SetDrawBackground(false);
+    actor->SetTextPositionToSucceedScalarBar();
+    actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    ren->AddActor2D(actor);
   }
 
-  // Puts exactly `wanted` into the window (cheap when nothing changes).
-  void attach(const std::vector<vtkRenderer*>& wanted) {
-    if (wanted == attached) return;
-    vtkRenderWindow* w = window.vtk_window();
-    for (vtkRenderer* r : attached) w->RemoveRenderer(r);
-    for (vtkRenderer* r : wanted) w->AddRenderer(r);
-    attached = wanted;
-  }
+  // The bar for `table` (the panels' colour table) with its title split before the unit
+  // ("pressure" over "[MPa]") and its font shrunk until the longer line fits the strip;
+  // nothing is touched when nothing changed since the last frame this bar drew.
+  void style(vtkLookupTable* table, const std::string& title, bool is_flag, int bar_w, int font, int h) {
+    const double* range = table->GetRange();
+    char key[96];
+    std::snprintf(key, sizeof key, "|%d|%d|%d|%d|%.17g|%.17g|%lld", is_flag ? 1 : 0, bar_w, font, h, range[0],
+                  range[1], static_cast<long long>(table->GetNumberOfTableValues()));
+    const std::string signature = title + key;
+    if (signature == styled) return;
+    styled = signature;
+    lut->DeepCopy(table);
 
-  // The colour bar with its title split before the unit ("pressure" over "[MPa]") and its
-  // font shrunk until the longer line fits the strip.
-  void style_bar(const std::string& title, bool is_flag, int bar_w, int font) {
     std::string text = title;
     const auto bracket = text.rfind(" [");
     if (bracket != std::string::npos) text[bracket] = '\n';
@@ -586,12 +587,10 @@ struct FrameRenderer::Impl {
     }
     const int title_font = std::max(
         9, std::min(font, static_cast<int>(0.9 * bar_w / (0.62 * std::max<std::size_t>(longest, 1)))));
-    bar->SetTitle(text.c_str());
-    const double h = window.height();
-    style_text(bar->GetTitleTextProperty(), title_font, false);
-    bar->GetTitleTextProperty()->SetJustificationToCentered();
+    actor->SetTitle(text.c_str());
+    style_text(actor->GetTitleTextProperty(), title_font, false);
+    actor->GetTitleTextProperty()->SetJustificationToCentered();
     // Tick labels (and flag annotations) shrunk to fit beside the bar: about 0.55 of the strip.
-    const double* range = lut->GetRange();
     const std::vector<double> ticks = nice_ticks(range[0], range[1]);
     std::size_t label_chars = is_flag ? 6 : 1;  // "intact", "failed"
     for (double t : ticks) {
@@ -601,19 +600,60 @@ struct FrameRenderer::Impl {
     }
     const int label_font = std::max(
         9, std::min(static_cast<int>(0.85 * font), static_cast<int>(0.55 * bar_w / (0.62 * label_chars))));
-    style_text(bar->GetLabelTextProperty(), label_font, false);
-    style_text(bar->GetAnnotationTextProperty(), label_font, false);
-    bar->GetPositionCoordinate()->SetValue(0.10, 0.08);
-    bar->SetPosition2(0.85, 0.82);
-    bar->SetBarRatio(std::min(0.45, 0.22 * 150.0 / std::max(bar_w, 1)));
-    bar->SetMaximumWidthInPixels(bar_w);
-    bar->SetMaximumHeightInPixels(static_cast<int>(h));
-    bar->SetDrawAnnotations(is_flag);
-    bar->SetDrawTickLabels(!is_flag);
+    style_text(actor->GetLabelTextProperty(), label_font, false);
+    style_text(actor->GetAnnotationTextProperty(), label_font, false);
+    actor->GetPositionCoordinate()->SetValue(0.10, 0.08);
+    actor->SetPosition2(0.85, 0.82);
+    actor->SetBarRatio(std::min(0.45, 0.22 * 150.0 / std::max(bar_w, 1)));
+    actor->SetMaximumWidthInPixels(bar_w);
+    actor->SetMaximumHeightInPixels(h);
+    actor->SetDrawAnnotations(is_flag);
+    actor->SetDrawTickLabels(!is_flag);
     tick_values->Reset();
     for (double t : ticks) tick_values->InsertNextValue(t);
-    bar->SetCustomLabels(tick_values);
-    bar->SetUseCustomLabels(!is_flag && tick_values->GetNumberOfTuples() >= 2);
+    tick_values->Modified();
+    actor->SetCustomLabels(tick_values);
+    actor->SetUseCustomLabels(!is_flag && tick_values->GetNumberOfTuples() >= 2);
+    actor->Modified();
+  }
+};
+
+struct FrameRenderer::Impl {
+  OffscreenWindow window;
+  vtkNew<vtkLookupTable> lut;
+  std::vector<std::unique_ptr<ParticlePanel>> panels;
+  std::vector<std::unique_ptr<RevolvedPanel>> revolved;
+  std::unique_ptr<PhotoView> photo;
+  bool last_revolved = false;
+  // The colour bars by field, in the order first drawn; all stay in the window (taking a
+  // renderer out of it frees its textures), only the frame's own one is drawn.
+  std::vector<std::pair<std::string, std::unique_ptr<ColourBar>>> bars;
+  std::vector<vtkRenderer*> attached;  // renderers currently in the window, in order
+  // One white renderer over the whole window, drawn first, that clears it: the panels and bars
+  // do not clear their own viewports. A clear of a part of the window is drawn pixel by pixel
+  // (a quad) by Mesa, a clear of all of it is not; so one full clear instead of one a viewport.
+  vtkNew<vtkRenderer> backdrop;
+
+  explicit Impl(int w, int h) : window(w, h) {
+    backdrop->SetBackground(1.0, 1.0, 1.0);
+    backdrop->SetViewport(0.0, 0.0, 1.0, 1.0);
+    backdrop->InteractiveOff();
+  }
+
+  ColourBar& bar_for(const std::string& field) {
+    for (auto& [name, bar] : bars)
+      if (name == field) return *bar;
+    bars.emplace_back(field, std::make_unique<ColourBar>());
+    return *bars.back().second;
+  }
+
+  // Puts exactly `wanted` into the window (cheap when nothing changes).
+  void attach(const std::vector<vtkRenderer*>& wanted) {
+    if (wanted == attached) return;
+    vtkRenderWindow* w = window.vtk_window();
+    for (vtkRenderer* r : attached) w->RemoveRenderer(r);
+    for (vtkRenderer* r : wanted) w->AddRenderer(r);
+    attached = wanted;
   }
 
   void draw(const std::vector<Panel>& in, const FrameSpec& spec, const std::optional<PhotoPanel>& photo_panel,
@@ -659,7 +699,7 @@ struct FrameRenderer::Impl {
         if (p.snapshot->geometry != Geometry::axisymmetric)
           throw std::invalid_argument("a revolved view needs an axisymmetric run (this one is plane strain)");
 
-    std::vector<vtkRenderer*> wanted;
+    std::vector<vtkRenderer*> wanted{backdrop};
     std::vector<vtkProp*> raster;
     // Simulated panel i of either kind: created on first use, placed, drawn.
     auto draw_panel = [&](auto& pool, std::size_t i) {
@@ -684,13 +724,17 @@ struct FrameRenderer::Impl {
       wanted.push_back(photo->ren);
       raster.push_back(photo->image_actor);
     }
-    bar_ren->SetViewport(double(W - bar_w) / W, 0.0, 1.0, 1.0);
-    style_bar(fields.empty() ? spec.field : fields.front().title, is_flag, bar_w, font);
-    bar_ren->SetDraw(!fields.empty());
-    wanted.push_back(bar_ren);
+    ColourBar& bar = bar_for(spec.field);
+    bar.ren->SetViewport(double(W - bar_w) / W, 0.0, 1.0, 1.0);
+    bar.style(lut, fields.empty() ? spec.field : fields.front().title, is_flag, bar_w, font, H);
+    for (auto& [name, b] : bars) b->ren->SetDraw(b.get() == &bar && !fields.empty());
+    for (auto& [name, b] : bars) wanted.push_back(b->ren);
     attach(wanted);
     last_revolved = spec.revolved;
-    window.render_to_file(png_path, raster);
+    if (png_path.empty())
+      window.render_discarded();
+    else
+      window.render_to_file(png_path, raster);
   }
 };
 
@@ -705,7 +749,12 @@ int FrameRenderer::height() const { return impl_->window.height(); }
 
 void FrameRenderer::render(const Snapshot& snap, const FrameSpec& spec, const std::string& png_path,
                            const std::string& label) {
+  if (png_path.empty()) throw std::invalid_argument("FrameRenderer::render: no file to write");
   impl_->draw({Panel{&snap, label, {}, {}}}, spec, std::nullopt, png_path);
+}
+
+void FrameRenderer::warm_up(const Snapshot& snap, const FrameSpec& spec) {
+  impl_->draw({Panel{&snap, "", {}, {}}}, spec, std::nullopt, "");
 }
 
 void FrameRenderer::render_panels(const std::vector<Panel>& panels, const FrameSpec& spec,

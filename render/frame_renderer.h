@@ -76,6 +76,10 @@ class FrameRenderer {
   void render(const Snapshot& snap, const FrameSpec& spec, const std::string& png_path,
               const std::string& label = "");
 
+  // Renders `spec.field` of `snap` as render() does, but writes nothing: a warm-up, so that the
+  // first frame of a run does not pay for the context's framebuffers, VTK's shaders and the
+  // first touch of their memory (about a quarter of a second at 1280×720 on llvmpipe).
+  void warm_up(const Snapshot& snap, const FrameSpec& spec);
   // Renders panels side by side (same scale, same colour range, one colour bar), with an
   // optional photograph as the last panel; `spec.columns` panels a row.
   void render_panels(const std::vector<Panel>& panels, const FrameSpec& spec,

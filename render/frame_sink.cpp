@@ -29,6 +29,21 @@ Region mirrored_region(const Region& r) {
   return {-m, m, r[2], r[3]};
 }
 
+// What a warm-up draws (FrameRenderer::warm_up): four particles of an axisymmetric body, one of
+// them failed (the open-circle shader), with a scalar field.
+Snapshot warm_up_snapshot() {
+  Snapshot s;
+  s.geometry = Geometry::axisymmetric;
+  s.body_names = {"warm_up"};
+  s.x = {0.5e-3, 1.5e-3, 0.5e-3, 1.5e-3};
+  s.y = {0.5e-3, 0.5e-3, 1.5e-3, 1.5e-3};
+  s.spacing.assign(4, 1e-3);
+  s.body.assign(4, 0);
+  s.fields = {SnapshotField{"pressure", "Pa", 1, {}, {-1e8, 0.0, 1e8, 2e8}},
+              SnapshotField{"failed", "", 1, {}, {0.0, 0.0, 0.0, 1.0}}};
+  return s;
+}
+
 }  // namespace
 
 FrameSink::FrameSink(const RenderRequest& request, const std::string& out_dir, std::size_t queue_depth)
@@ -115,6 +130,24 @@ void FrameSink::warn(const std::string& message) const {
 void FrameSink::run() {
   run_in_background();
   std::unique_ptr<FrameRenderer> renderer;
+  // The first frame's fixed cost (the context's framebuffers, VTK's shaders, the first touch of
+  // their memory: about 0.25 s at 1280x720) paid now, while the solver sets up and leaves a
+  // core idle, rather than at the run's first frame, when the solver gives up a thread for it.
+  // Best effort: if it fails, the first frame makes the renderer again and reports the error.
+  try {
+    renderer = std::make_unique<FrameRenderer>(request_.width, request_.height);
+    renderer->set_png_level(1);  // a run's frames: the fast encoder (png_encode.h)
+    const Snapshot s = warm_up_snapshot();
+    FrameSpec spec;
+    spec.field = "pressure";
+    spec.range = {-1e8, 2e8};
+    spec.mirror_axis = request_.mirror_axis;
+    spec.revolved = request_.revolved;
+    spec.view = frame_region(s, request_.mirror_axis);
+    renderer->warm_up(s, spec);
+  } catch (const std::exception&) {
+    renderer.reset();
+  }
   for (;;) {
     std::pair<long, SharedSnapshot> item;
     {

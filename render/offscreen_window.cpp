@@ -97,6 +97,12 @@ OffscreenWindow::OffscreenWindow(int width, int height)
   w->SetSupportsOpenGL(1);
   w->SetIsCurrent(true);
   w->SetMapped(1);
+  // VTK draws into a framebuffer of its own and, with SwapBuffers on, copies it (colour and
+  // depth) to a display framebuffer and on to the context's at every frame. A PNG is read back
+  // from VTK's own framebuffer (GetRGBACharPixelData, back buffer), so the copies are skipped:
+  // a fifth of a frame's time on llvmpipe. The vector export, which reads the display buffers,
+  // turns them on for its frame (render_to_file).
+  w->SetSwapBuffers(0);
   impl_->make_current_cb->SetCallback(&on_make_current);
   impl_->make_current_cb->SetClientData(impl_->context.get());
   impl_->is_current_cb->SetCallback(&on_is_current);
@@ -124,7 +130,7 @@ void OffscreenWindow::set_size(int width, int height) {
 
 vtkRenderWindow* OffscreenWindow::vtk_window() { return impl_->window; }
 
-void OffscreenWindow::render_to_png(const std::string& png_path) {
+const unsigned char* OffscreenWindow::render_and_read_back() {
   if (!impl_->context->make_current()) throw std::runtime_error("OSMesaMakeCurrent failed");
   impl_->window->Render();
   // Straight from the window's back buffer into a buffer kept from frame to frame, as RGBA:
@@ -133,8 +139,20 @@ void OffscreenWindow::render_to_png(const std::string& png_path) {
   vtkUnsignedCharArray* px = impl_->pixels;
   if (impl_->window->GetRGBACharPixelData(0, 0, width_ - 1, height_ - 1, 0, px, 0) == VTK_ERROR ||
       px->GetNumberOfValues() != vtkIdType(width_) * height_ * 4)
-    throw std::runtime_error("cannot read the rendered frame back for " + png_path);
-  write_png_atomically(px->GetPointer(0), width_, height_, 4, 3, png_path, png_level_);
+    return nullptr;
+  return px->GetPointer(0);
+}
+
+void OffscreenWindow::render_to_png(const std::string& png_path) {
+  const unsigned char* px = render_and_read_back();
+  if (!px) throw std::runtime_error("cannot read the rendered frame back for " + png_path);
+  write_png_atomically(px, width_, height_, 4, 3, png_path, png_level_);
+}
+
+void OffscreenWindow::render_discarded() {
+  const unsigned char* px = render_and_read_back();
+  if (!px) throw std::runtime_error("cannot read a rendered frame back");
+  encode_png(px, width_, height_, 4, 3, true, png_level_, [](const unsigned char*, std::size_t) {});
 }
 
 void OffscreenWindow::render_to_file(const std::string& path, const std::vector<vtkProp*>& raster) {
@@ -147,6 +165,11 @@ void OffscreenWindow::render_to_file(const std::string& path, const std::vector<
   else if (ext == "eps") exporter->SetFileFormatToEPS();
   else exporter->SetFileFormatToPS();
   if (!impl_->context->make_current()) throw std::runtime_error("OSMesaMakeCurrent failed");
+  struct SwapOnce {
+    vtkRenderWindow* w;
+    ~SwapOnce() { w->SetSwapBuffers(0); }
+  } swap_once{impl_->window};
+  impl_->window->SetSwapBuffers(1);
   impl_->window->Render();
   // The exporter appends the format's extension to its prefix.
   const fs::path tmp = temporary_beside(path);

@@ -35,6 +35,10 @@ class OffscreenWindow {
   // file in the same directory renamed into place (a reader never sees a half-written PNG).
   // Throws std::runtime_error on failure.
   void render_to_png(const std::string& png_path);
+  // The work of render_to_png without its file: rendered, read back and encoded, then dropped.
+  // A warm-up: the first frame's framebuffers, shaders and buffers are made (and their memory
+  // faulted in) before a frame is waited for.
+  void render_discarded();
 
   // Renders to `path` by its extension: .pdf, .svg, .eps or .ps as
   // vector graphics through VTK's GL2PS exporter (text stays text, lines stay lines), with
@@ -44,6 +48,10 @@ class OffscreenWindow {
   void render_to_file(const std::string& path, const std::vector<vtkProp*>& raster = {});
 
  private:
+  // Renders the window and reads it back (RGBA, bottom row first) into a buffer kept from frame
+  // to frame; nullptr if the read-back failed.
+  const unsigned char* render_and_read_back();
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int width_;

@@ -72,6 +72,10 @@ if o:
           + (f", mean {o['mean_frame_stall_cpu_s'] * 1e3:.3f} ms" if "mean_frame_stall_cpu_s" in o else "")
           + f"; mean step {o['mean_step_s'] * 1e3:.3f} ms "
           f"(longest stall / step {o['longest_frame_stall_s'] / o['mean_step_s']:.2f})")
+    if "longest_step_descheduled_s" in o:
+        print(f"descheduled (wall less CPU time of the solver's thread): at most "
+              f"{o['longest_frame_stall_descheduled_s'] * 1e3:.3f} ms in a frame's hand-over, "
+              f"{o['longest_step_descheduled_s'] * 1e3:.3f} ms in a step's advance")
     if "steps_with_a_thread_yielded" in o:
         print(f"steps run on a thread fewer while the renderer drew: {o['steps_with_a_thread_yielded']} of {s['steps']}")
 subprocess.run(["rm", "-rf", out])

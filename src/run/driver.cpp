@@ -194,9 +194,12 @@ void write_profiles(const Simulation& sim, const fs::path& dir) {
 // (the snapshot, the frame consumer's copy, a wait on a full queue), the longest and the mean,
 // against the mean wall time of a step of the run. Also the thread's CPU time for it: on a
 // shared machine the wall time includes the solver being descheduled, which the CPU time does
-// not.
+// not. For comparison, the longest time the same thread lost to descheduling (wall less CPU
+// time) within one step's advance: what the machine takes from any stretch of the run, frame
+// or not.
 struct OutputStall {
   double longest_s = 0.0, total_s = 0.0, longest_cpu_s = 0.0, total_cpu_s = 0.0;
+  double longest_descheduled_s = 0.0, longest_step_descheduled_s = 0.0;
   long frames = 0, longest_step = -1;
   long yielded_steps = 0;  // steps run on one thread fewer, the frame consumer at work
 
@@ -211,6 +214,10 @@ struct OutputStall {
     if (seconds > longest_s) longest_s = seconds, longest_step = step;
     longest_cpu_s = std::max(longest_cpu_s, cpu_seconds);
     total_cpu_s += cpu_seconds;
+    longest_descheduled_s = std::max(longest_descheduled_s, seconds - cpu_seconds);
+  }
+  void add_step(double seconds, double cpu_seconds) {
+    longest_step_descheduled_s = std::max(longest_step_descheduled_s, seconds - cpu_seconds);
   }
   json to_json(double loop_wall_s, long steps) const {
     return {{"frames_this_run", frames},
@@ -219,6 +226,8 @@ struct OutputStall {
             {"mean_frame_stall_s", frames > 0 ? total_s / double(frames) : 0.0},
             {"longest_frame_stall_cpu_s", longest_cpu_s},
             {"mean_frame_stall_cpu_s", frames > 0 ? total_cpu_s / double(frames) : 0.0},
+            {"longest_frame_stall_descheduled_s", longest_descheduled_s},
+            {"longest_step_descheduled_s", longest_step_descheduled_s},
             {"mean_step_s", steps > 0 ? loop_wall_s / double(steps) : 0.0},
             {"steps_with_a_thread_yielded", yielded_steps}};
   }
@@ -490,6 +499,34 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   OutputStall stall;
   SnapshotPool snapshots;
   snapshots.warm(sim, specs, wanted, SnapshotPool::kKept);
+  // One OpenMP thread fewer while the frame consumer works (RunOptions::consumer_busy). The .vtp
+  // writer does not count: its work is short, most of it a wait on the disk (fsync). Nothing
+  // the run writes depends on the thread count: every pair sum is gathered per particle in a
+  // fixed order, and the tallies are summed in a fixed order (core/ordered_sum.h).
+  const int solver_threads = omp_get_max_threads();
+  int team = solver_threads;
+  struct RestoreThreads {
+    const int& team;
+    int threads;
+    ~RestoreThreads() {
+      if (team != threads) omp_set_num_threads(threads);
+    }
+  } restore_threads{team, solver_threads};
+  auto set_team = [&](int want) {
+    if (want == team) return;
+    omp_set_num_threads(want);
+    // The threads given up end rather than wait: GNU OpenMP's idle threads spin 300,000 times
+    // (about 10 ms) before they sleep, on the core the renderer was to have (measured:
+    // render/no-render 1.126 against 1.150, median of 6 pairs). The next wider team starts them
+    // anew (tens of microseconds).
+    if (want < team) omp_pause_resource_all(omp_pause_soft);
+    team = want;
+  };
+  auto share_cores = [&] {
+    const bool busy = solver_threads > 1 && opt.consumer_busy && opt.consumer_busy();
+    if (busy) ++stall.yielded_steps;
+    set_team(busy ? solver_threads - 1 : solver_threads);
+  };
   auto write_frame = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = OutputStall::thread_cpu_s();
@@ -497,10 +534,15 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     std::snprintf(name, sizeof name, "vtp/frame_%05zu.vtp", frames.size());
     SharedSnapshot snap = snapshots.make(sim, specs, wanted);
     frames.emplace_back(sim.time(), name);
-    // The writer first, then the renderer (in this order the hand-over was at most 1.8 ms in
-    // four runs, against 4.2 ms the other way round).
-    writer.submit(snap, name);
+    // A frame consumer that renders will be busy from now on: the core it is to have is given up
+    // before it is woken, not at the next step. Woken while both cores ran solver threads, the
+    // renderer (SCHED_IDLE notwithstanding) and the writer took the core of the solver's thread
+    // that woke them, mid-hand-over, for 1-3 ms (perf sched, Linux 6.18); woken onto a core left
+    // idle they run there. The renderer first, onto the idle core; then the writer, which
+    // takes that core from the renderer (a core that runs only SCHED_IDLE work counts as idle).
+    if (opt.on_frame && opt.consumer_busy && solver_threads > 1) set_team(solver_threads - 1);
     if (opt.on_frame) opt.on_frame(snap, long(frames.size()) - 1);
+    writer.submit(snap, name);
     stall.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
               OutputStall::thread_cpu_s() - cpu0, sim.step());
   };
@@ -552,36 +594,13 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   const long ck_every = scene.output.checkpoint_every_steps;
   res.status = "completed";
   std::optional<Instability> bad;
-  // One OpenMP thread fewer while the frame consumer works (RunOptions::consumer_busy). The .vtp
-  // writer does not count: its work is short, most of it a wait on the disk (fsync). Nothing
-  // the run writes depends on the thread count: every pair sum is gathered per particle in a
-  // fixed order, and the tallies are summed in a fixed order (core/ordered_sum.h).
-  const int solver_threads = omp_get_max_threads();
-  int team = solver_threads;
-  struct RestoreThreads {
-    const int& team;
-    int threads;
-    ~RestoreThreads() {
-      if (team != threads) omp_set_num_threads(threads);
-    }
-  } restore_threads{team, solver_threads};
-  auto share_cores = [&] {
-    const bool busy = solver_threads > 1 && opt.consumer_busy && opt.consumer_busy();
-    const int want = busy ? solver_threads - 1 : solver_threads;
-    if (busy) ++stall.yielded_steps;
-    if (want != team) {
-      omp_set_num_threads(want);
-      // The threads given up end rather than wait: GNU OpenMP's idle threads spin 300,000
-      // times (about 10 ms) before they sleep, on the core the renderer was to have (measured:
-      // render/no-render 1.126 against 1.150, median of 6 pairs). The next wider team starts
-      // them anew (tens of microseconds).
-      if (want < team) omp_pause_resource_all(omp_pause_soft);
-      team = want;
-    }
-  };
   while (sim.time() < t_end * (1.0 - 1e-12) && (scene.max_steps == 0 || sim.step() < scene.max_steps)) {
     share_cores();
+    const auto step_t0 = std::chrono::steady_clock::now();
+    const double step_cpu0 = OutputStall::thread_cpu_s();
     const StepLimit& lim = sim.advance();
+    stall.add_step(std::chrono::duration<double>(std::chrono::steady_clock::now() - step_t0).count(),
+                   OutputStall::thread_cpu_s() - step_cpu0);
     ++reasons[lim.reason];
     if ((bad = sim.check())) {
       res.status = "unstable";

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "render/frame_renderer.h"
 #include "render_test_support.h"
@@ -180,4 +182,56 @@ TEST_CASE("a snapshot without the field is refused", "[render][frame]") {
   FrameRenderer r(64, 64);
   FrameSpec spec = spec_for(s, "plastic_strain", {0.0, 1.0});
   CHECK_THROWS_AS(r.render(s, spec, (temp_dir("none") / "x.png").string()), std::invalid_argument);
+}
+
+namespace {
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+// A run's renderer is warmed up before its first frame and draws fields in turn, keeping a
+// colour bar per field that it restyles only when something about it changed
+// (frame_renderer.cpp, ColourBar). Neither may show in the image: each frame must be the very
+// file a fresh renderer writes for it alone.
+TEST_CASE("a frame does not depend on the warm-up or on the frames drawn before it", "[render][frame]") {
+  no_display();
+  const fs::path dir = temp_dir("history");
+  Snapshot s = rectangle(Geometry::axisymmetric, 0.0, 2e-3, 0.0, 6e-3, 0.1e-3);
+  auto& failed = s.fields[2].data;
+  for (std::size_t i = 0; i < s.size(); ++i) failed[i] = s.y[i] > 5e-3 && s.x[i] > 1.5e-3 ? 1.0 : 0.0;
+  Snapshot later = s;
+  later.time_s = 3.0e-6;
+  for (double& p : later.fields[0].data) p *= 0.5;
+  struct Frame {
+    const Snapshot* snap;
+    std::string field;
+    Range range;
+  };
+  // Two fields in turn, as a run draws them; then the flag field; then a changed range (the
+  // bar must be restyled) and the first range again (and restyled back).
+  const std::vector<Frame> frames{{&s, "pressure", {-1e8, 3e8}},    {&s, "velocity", {0.0, 20.0}},
+                                  {&later, "pressure", {-1e8, 3e8}}, {&later, "velocity", {0.0, 20.0}},
+                                  {&s, "failed", {0.0, 1.0}},       {&s, "pressure", {-2e8, 4e8}},
+                                  {&later, "pressure", {-1e8, 3e8}}};
+  FrameRenderer kept(kW, kH);
+  kept.set_png_level(1);  // as a run's FrameSink
+  Snapshot warm = rectangle(Geometry::axisymmetric, 0.0, 1e-3, 0.0, 1e-3, 0.5e-3);
+  kept.warm_up(warm, spec_for(warm, "pressure", {-1.0, 1.0}));
+  CHECK(fs::is_empty(dir));  // the warm-up writes nothing
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Frame& f = frames[k];
+    const fs::path a = dir / ("kept_" + numbered(int(k))), b = dir / ("fresh_" + numbered(int(k)));
+    kept.render(*f.snap, spec_for(*f.snap, f.field, f.range), a.string());
+    FrameRenderer fresh(kW, kH);
+    fresh.set_png_level(1);
+    fresh.render(*f.snap, spec_for(*f.snap, f.field, f.range), b.string());
+    INFO("frame " << k << ": " << f.field);
+    CHECK(file_bytes(a) == file_bytes(b));
+  }
+  // And a renderer is never asked for a frame without a file.
+  CHECK_THROWS_AS(kept.render(s, spec_for(s, "pressure", {-1e8, 3e8}), ""), std::invalid_argument);
 }
