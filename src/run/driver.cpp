@@ -498,7 +498,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   FrameWriter writer(dir.string(), frames, std::move(field_ranges));
   OutputStall stall;
   SnapshotPool snapshots;
-  snapshots.warm(sim, specs, wanted, SnapshotPool::kKept);
+  snapshots.warm(sim, specs, wanted);
   // One OpenMP thread fewer while the frame consumer works (RunOptions::consumer_busy). The .vtp
   // writer does not count: its work is short, most of it a wait on the disk (fsync). Nothing
   // the run writes depends on the thread count: every pair sum is gathered per particle in a
@@ -530,17 +530,19 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   auto write_frame = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = OutputStall::thread_cpu_s();
+    // A frame consumer that renders will be busy from now on: the core it is to have is given up
+    // first, before the snapshot and before the renderer is woken, not at the next step. Woken
+    // while both cores ran solver threads, the renderer (SCHED_IDLE notwithstanding) and the
+    // writer took the core of the solver's thread that woke them, mid-hand-over, for 1-3 ms
+    // (perf sched, Linux 6.18), and a renderer still warming up shared that thread's core in
+    // slices of a tick; onto a core left idle they go there. The renderer is woken first, onto
+    // the idle core; then the writer, which takes that core from it (a core that runs only
+    // SCHED_IDLE work counts as idle).
+    if (opt.on_frame && opt.consumer_busy && solver_threads > 1) set_team(solver_threads - 1);
     char name[64];
     std::snprintf(name, sizeof name, "vtp/frame_%05zu.vtp", frames.size());
     SharedSnapshot snap = snapshots.make(sim, specs, wanted);
     frames.emplace_back(sim.time(), name);
-    // A frame consumer that renders will be busy from now on: the core it is to have is given up
-    // before it is woken, not at the next step. Woken while both cores ran solver threads, the
-    // renderer (SCHED_IDLE notwithstanding) and the writer took the core of the solver's thread
-    // that woke them, mid-hand-over, for 1-3 ms (perf sched, Linux 6.18); woken onto a core left
-    // idle they run there. The renderer first, onto the idle core; then the writer, which
-    // takes that core from the renderer (a core that runs only SCHED_IDLE work counts as idle).
-    if (opt.on_frame && opt.consumer_busy && solver_threads > 1) set_team(solver_threads - 1);
     if (opt.on_frame) opt.on_frame(snap, long(frames.size()) - 1);
     writer.submit(snap, name);
     stall.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),

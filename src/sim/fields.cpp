@@ -133,29 +133,55 @@ void make_snapshot_into(const Simulation& sim, const std::vector<FieldSpec>& spe
   s.fields.resize(k);
 }
 
-void SnapshotPool::warm(const Simulation& sim, const std::vector<FieldSpec>& specs,
-                        const std::vector<std::string>& wanted, int count) {
-  std::vector<SharedSnapshot> held;
-  for (int k = 0; k < count; ++k) held.push_back(make(sim, specs, wanted));
-}  // released together: all `count` go back to the pool
+namespace {
+
+// The memory a snapshot's arrays hold, bytes.
+std::size_t snapshot_bytes(const Snapshot& s) {
+  std::size_t b = sizeof(double) * (s.x.capacity() + s.y.capacity() + s.spacing.capacity()) +
+                  sizeof(int) * s.body.capacity();
+  for (const auto& f : s.fields) b += sizeof(double) * f.data.capacity();
+  return b;
+}
+
+}  // namespace
+
+int SnapshotPool::warm(const Simulation& sim, const std::vector<FieldSpec>& specs,
+                       const std::vector<std::string>& wanted) {
+  std::vector<SharedSnapshot> held{make(sim, specs, wanted)};
+  int kept;
+  {
+    std::lock_guard<std::mutex> lock(free_->mutex);
+    kept = free_->kept;
+  }
+  while (int(held.size()) < kept) held.push_back(make(sim, specs, wanted));
+  return kept;
+}  // released together: all go back to the pool
 
 SharedSnapshot SnapshotPool::make(const Simulation& sim, const std::vector<FieldSpec>& specs,
                                   const std::vector<std::string>& wanted) {
   std::unique_ptr<Snapshot> s;
+  bool first = false;
   {
     std::lock_guard<std::mutex> lock(free_->mutex);
     if (!free_->snapshots.empty()) {
       s = std::move(free_->snapshots.back());
       free_->snapshots.pop_back();
     }
+    first = !sized_;
+    sized_ = true;
   }
   if (!s) s = std::make_unique<Snapshot>();
   make_snapshot_into(sim, specs, wanted, *s);
+  if (first) {
+    const int kept = kept_for(snapshot_bytes(*s));
+    std::lock_guard<std::mutex> lock(free_->mutex);
+    free_->kept = kept;
+  }
   // Back to the pool when the last consumer lets go (on whichever thread that is).
   return SharedSnapshot(s.release(), [free = free_](const Snapshot* done) {
     std::unique_ptr<Snapshot> owned(const_cast<Snapshot*>(done));
     std::lock_guard<std::mutex> lock(free->mutex);
-    if (free->snapshots.size() < std::size_t(kKept)) free->snapshots.push_back(std::move(owned));
+    if (free->snapshots.size() < std::size_t(free->kept)) free->snapshots.push_back(std::move(owned));
   });
 }
 

@@ -38,25 +38,34 @@ void make_snapshot_into(const Simulation& sim, const std::vector<FieldSpec>& spe
 // outlive the pool.
 class SnapshotPool {
  public:
-  // Snapshots kept for reuse: as many as are usually in flight (one shared by the writer and
-  // the renderer, a second while the renderer is a frame behind). More are made when more are
-  // needed, and freed when let go: the pool holds at most two snapshots' memory for good, what
-  // the writer's and the renderer's copies took for a while before.
-  static constexpr int kKept = 2;
+  // Snapshots kept for reuse: as many as are usually in flight. Two of any size (one shared by
+  // the writer and the renderer, a second while the renderer is a frame behind); four while a
+  // snapshot is at most kSmallBytes, for a writer that runs behind: at nice 19 beside a solver
+  // that keeps both cores busy it took a frame interval a frame (77 ms for 1.2 ms of work, the
+  // rod at 2,640 particles), and each snapshot made afresh then cost the solver's thread 2 ms of
+  // page faults, two steps. More are made when more are needed, and freed when let go; the pool
+  // holds at most 4 × 16 MB, or two snapshots' memory (what the writer's and the renderer's
+  // copies took for a while before).
+  static constexpr int kKeptSmall = 4, kKeptLarge = 2;
+  static constexpr std::size_t kSmallBytes = std::size_t(16) << 20;
+  static int kept_for(std::size_t snapshot_bytes) {
+    return snapshot_bytes <= kSmallBytes ? kKeptSmall : kKeptLarge;
+  }
 
   SharedSnapshot make(const Simulation& sim, const std::vector<FieldSpec>& specs,
                       const std::vector<std::string>& wanted);
-  // Makes `count` snapshots and keeps them: at the run's set-up, so that the first frames too
-  // are made in memory already faulted in.
-  void warm(const Simulation& sim, const std::vector<FieldSpec>& specs, const std::vector<std::string>& wanted,
-            int count);
+  // Makes as many snapshots as are kept for their size and keeps them: at the run's set-up, so
+  // that the first frames too are made in memory already faulted in. Returns how many.
+  int warm(const Simulation& sim, const std::vector<FieldSpec>& specs, const std::vector<std::string>& wanted);
 
  private:
   struct Free {
     std::mutex mutex;
     std::vector<std::unique_ptr<Snapshot>> snapshots;
+    int kept = kKeptLarge;  // set from the snapshots' size at their first making
   };
   std::shared_ptr<Free> free_ = std::make_shared<Free>();
+  bool sized_ = false;  // the snapshots' size has set free_->kept (make() is called on one thread)
 };
 
 }  // namespace csph

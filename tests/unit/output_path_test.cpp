@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/ordered_sum.h"
@@ -96,6 +97,34 @@ TEST_CASE("SnapshotPool: a snapshot comes back when its last holder lets go, and
   REQUIRE(e->fields.size() == 1);
   CHECK(e->fields[0].name == "pressure");
   e.reset();  // returned to a pool that is gone: freed, no crash (and no leak under ASan)
+}
+
+TEST_CASE("SnapshotPool keeps four small snapshots, two large ones", "[unit][output]") {
+  // The policy (fields.h): four while a snapshot is at most 16 MB, two above.
+  CHECK(SnapshotPool::kept_for(1 << 20) == 4);
+  CHECK(SnapshotPool::kept_for(SnapshotPool::kSmallBytes) == 4);
+  CHECK(SnapshotPool::kept_for(SnapshotPool::kSmallBytes + 1) == 2);
+  SceneDesc sc = load_scene(std::string(CSPH_SOURCE_DIR) + "/configs/rod_impact.json", {"resolution.h=8e-4"});
+  Simulation sim(sc);
+  const auto specs = registered_fields(sim);
+  const std::vector<std::string> wanted;
+  SnapshotPool pool;
+  REQUIRE(pool.warm(sim, specs, wanted) == 4);  // the rod at h = 0.8 mm: a few kB a snapshot
+  // Four in flight at once (a writer three frames behind) all come from the warmed pool, and
+  // all four go back: the next four are the same snapshots again.
+  std::set<const Snapshot*> first, second;
+  {
+    std::vector<SharedSnapshot> held;
+    for (int k = 0; k < 4; ++k) held.push_back(pool.make(sim, specs, wanted));
+    for (const auto& h : held) first.insert(h.get());
+  }
+  {
+    std::vector<SharedSnapshot> held;
+    for (int k = 0; k < 5; ++k) held.push_back(pool.make(sim, specs, wanted));
+    for (int k = 0; k < 4; ++k) second.insert(held[k].get());
+  }
+  CHECK(first.size() == 4);
+  CHECK(second == first);
 }
 
 TEST_CASE("AtomicFile: the file appears whole on commit, and not at all without it", "[unit][output]") {
