@@ -759,6 +759,7 @@ void FrameRenderer::warm_up(const Snapshot& snap, const FrameSpec& spec) {
 
 void FrameRenderer::render_panels(const std::vector<Panel>& panels, const FrameSpec& spec,
                                   const std::optional<PhotoPanel>& photo, const std::string& png_path) {
+  if (png_path.empty()) throw std::invalid_argument("FrameRenderer::render_panels: no file to write");
   impl_->draw(panels, spec, photo, png_path);
 }
 

@@ -235,3 +235,23 @@ TEST_CASE("a frame does not depend on the warm-up or on the frames drawn before 
   // And a renderer is never asked for a frame without a file.
   CHECK_THROWS_AS(kept.render(s, spec_for(s, "pressure", {-1e8, 3e8}), ""), std::invalid_argument);
 }
+
+// The vector export writes the text of the renderers in the window: the bars of fields drawn
+// before (kept, not drawn, for the PNGs' sake) must not reach a figure of another field.
+TEST_CASE("a vector figure carries only its own field's colour bar", "[render][frame][vector]") {
+  no_display();
+  const fs::path dir = temp_dir("vector_bar");
+  const Snapshot s = rectangle(Geometry::plane_strain, 0.0, 4e-3, 0.0, 2e-3, 0.2e-3);
+  FrameRenderer r(kW, kH);
+  r.render(s, spec_for(s, "pressure", {-1e8, 3e8}), (dir / "p.png").string());
+  r.render(s, spec_for(s, "velocity", {0.0, 20.0}), (dir / "v.svg").string());
+  const std::string svg = file_bytes(dir / "v.svg");
+  REQUIRE(svg.find("<svg") != std::string::npos);
+  CHECK(svg.find("velocity") != std::string::npos);  // its own bar's title, as text
+  CHECK(svg.find("pressure") == std::string::npos);  // not the earlier field's
+  // And a PNG after the figure is still the very file a fresh renderer writes.
+  r.render(s, spec_for(s, "pressure", {-1e8, 3e8}), (dir / "p2.png").string());
+  FrameRenderer fresh(kW, kH);
+  fresh.render(s, spec_for(s, "pressure", {-1e8, 3e8}), (dir / "p_fresh.png").string());
+  CHECK(file_bytes(dir / "p2.png") == file_bytes(dir / "p_fresh.png"));
+}
