@@ -85,7 +85,9 @@ TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt
   // Known gap (measured, docs/perforation.md): at this resolution the SPH shear band is 2h =
   // 1.2 mm wide against a real adiabatic band of tenths of a millimetre, and takes more energy:
   // the study of these six speeds gave v_bl = 240.0 m/s (+30 %) and 153.9 m/s at 300 m/s
-  // (−25 %); at h = 0.4 mm two runs put the limit at 219–222 m/s (+19 %).
+  // (−25 %); at h = 0.4 mm two runs put the limit at 219–222 m/s (+19 %), at h = 0.3 mm two at
+  // 216–219 m/s (+17–19 %): refinement alone levels off near 215 m/s, so the band's width is not
+  // the whole gap (docs/perforation.md lists what is left to try).
   std::vector<BallisticPoint> pts;
   double residual_300 = NAN;
   for (double v : {200.0, 225.0, 250.0, 300.0, 350.0, 400.0}) {
