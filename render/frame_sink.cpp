@@ -130,13 +130,16 @@ void FrameSink::warn(const std::string& message) const {
 void FrameSink::run() {
   run_in_background();
   std::unique_ptr<FrameRenderer> renderer;
+  auto make_renderer = [&] {
+    renderer = std::make_unique<FrameRenderer>(request_.width, request_.height);
+    renderer->set_png_level(1);  // a run's frames: the fast encoder (png_encode.h)
+  };
   // The first frame's fixed cost (the context's framebuffers, VTK's shaders, the first touch of
   // their memory: about 0.25 s at 1280x720) paid now, while the solver sets up and leaves a
   // core idle, rather than at the run's first frame, when the solver gives up a thread for it.
   // Best effort: if it fails, the first frame makes the renderer again and reports the error.
   try {
-    renderer = std::make_unique<FrameRenderer>(request_.width, request_.height);
-    renderer->set_png_level(1);  // a run's frames: the fast encoder (png_encode.h)
+    make_renderer();
     const Snapshot s = warm_up_snapshot();
     FrameSpec spec;
     spec.field = "pressure";
@@ -159,10 +162,7 @@ void FrameSink::run() {
     }
     not_full_.notify_one();
     try {
-      if (!renderer) {
-        renderer = std::make_unique<FrameRenderer>(request_.width, request_.height);
-        renderer->set_png_level(1);  // a run's frames: the fast encoder (png_encode.h)
-      }
+      if (!renderer) make_renderer();
       render_one(*renderer, *item.second, item.first);
       pending_.fetch_sub(1, std::memory_order_relaxed);
     } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "core/particles.h"
 #include "material/strength.h"
 #include "physics/contact.h"
 #include "sim/simulation.h"
@@ -137,9 +138,8 @@ namespace {
 
 // The memory a snapshot's arrays hold, bytes.
 std::size_t snapshot_bytes(const Snapshot& s) {
-  std::size_t b = sizeof(double) * (s.x.capacity() + s.y.capacity() + s.spacing.capacity()) +
-                  sizeof(int) * s.body.capacity();
-  for (const auto& f : s.fields) b += sizeof(double) * f.data.capacity();
+  std::size_t b = capacity_bytes(s.x) + capacity_bytes(s.y) + capacity_bytes(s.spacing) + capacity_bytes(s.body);
+  for (const auto& f : s.fields) b += capacity_bytes(f.data);
   return b;
 }
 
@@ -160,19 +160,18 @@ int SnapshotPool::warm(const Simulation& sim, const std::vector<FieldSpec>& spec
 SharedSnapshot SnapshotPool::make(const Simulation& sim, const std::vector<FieldSpec>& specs,
                                   const std::vector<std::string>& wanted) {
   std::unique_ptr<Snapshot> s;
-  bool first = false;
+  bool sized;
   {
     std::lock_guard<std::mutex> lock(free_->mutex);
     if (!free_->snapshots.empty()) {
       s = std::move(free_->snapshots.back());
       free_->snapshots.pop_back();
     }
-    first = !sized_;
-    sized_ = true;
+    sized = free_->kept > 0;
   }
   if (!s) s = std::make_unique<Snapshot>();
   make_snapshot_into(sim, specs, wanted, *s);
-  if (first) {
+  if (!sized) {  // the first snapshot: its size sets how many are kept (before any comes back)
     const int kept = kept_for(snapshot_bytes(*s));
     std::lock_guard<std::mutex> lock(free_->mutex);
     free_->kept = kept;

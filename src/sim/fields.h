@@ -62,10 +62,9 @@ class SnapshotPool {
   struct Free {
     std::mutex mutex;
     std::vector<std::unique_ptr<Snapshot>> snapshots;
-    int kept = kKeptLarge;  // set from the snapshots' size at their first making
+    int kept = 0;  // how many to keep; set from the size of the first snapshot made
   };
   std::shared_ptr<Free> free_ = std::make_shared<Free>();
-  bool sized_ = false;  // the snapshots' size has set free_->kept (make() is called on one thread)
 };
 
 }  // namespace csph

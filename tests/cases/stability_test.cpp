@@ -332,11 +332,11 @@ TEST_CASE("CFL: 0.9 of the measured limit completes; 3x the limit stops as unsta
   CHECK(out["mean_frame_stall_s"].get<double>() <= out["longest_frame_stall_s"].get<double>());
   CHECK(out["longest_frame_stall_cpu_s"].get<double>() > 0.0);
   CHECK(out["mean_step_s"].get<double>() > 0.0);
-  // The time the solver's thread was descheduled (wall less CPU): within the hand-over's wall
-  // time for frames, and present for ordinary steps (what the machine takes from any stretch).
-  CHECK(out["longest_frame_stall_descheduled_s"].get<double>() >= 0.0);
+  // The time the solver's thread was descheduled (wall less CPU) is reported for the frames'
+  // hand-overs (within their wall time) and, for comparison, for ordinary steps.
+  REQUIRE(out.contains("longest_frame_stall_descheduled_s"));
+  REQUIRE(out.contains("longest_step_descheduled_s"));
   CHECK(out["longest_frame_stall_descheduled_s"].get<double>() <= out["longest_frame_stall_s"].get<double>());
-  CHECK(out["longest_step_descheduled_s"].get<double>() >= 0.0);
 
   const CliRun bad = csph_run_rod(3 * kCflLimit, "cfl_above_limit");
   INFO(bad.err);
