@@ -23,7 +23,7 @@
 #
 #   runs/vbl_weldox, runs/vbl_ball_plate, runs/bp_jc{,_rsph}
 #                   the perforation studies and runs of docs/perforation.md (--only perforation):
-#                   about 40 minutes with both cores
+#                   about 80 minutes with both cores
 #
 # Usage: bash scripts/make_media.sh [--reuse] [--only rod|ball_plate|taylor|figures|shapes|perforation]
 #   --reuse   keep a run whose DIR/summary.json says "completed" instead of running it again
@@ -309,20 +309,25 @@ shape_media() {
 }
 
 # Perforation with Johnson–Cook damage (docs/perforation.md): the residual-velocity curves from
-# two studies, the damage pictures from their runs.
+# two studies (the Weldox one is the [long] test's: h = 0.3 mm, four speeds, about 40 minutes),
+# the damage pictures from a 300 m/s run at the scene's h = 0.6 mm.
 perforation_media() {
   local W=$RUNS/vbl_weldox B=$RUNS/vbl_ball_plate
   [[ $REUSE == 1 && -f $W/study.csv ]] ||
     { rm -rf "$W"; "$CSPH" study configs/perforation_weldox_blunt.json --out "$W" -q \
-        --vary 'bodies.0.velocity=[0,-200],[0,-225],[0,-250],[0,-300],[0,-350],[0,-400]'; }
+        --set resolution.h=3e-4 --set time.end_s=2e-4 \
+        --vary 'bodies.0.velocity=[0,-200],[0,-225],[0,-250],[0,-300]'; }
   printf "impact_mps,residual_mps\n184.5,0\n" > "$RUNS/borvik_limit.csv"
   "$CSPH" plot --study "$W" --x bodies.0.velocity --y residual_velocity.value --fit recht_ipson \
     --measured "$RUNS/borvik_limit.csv" --measured-label "Børvik et al. 2002: v_bl = 184.5 m/s" \
-    --label "csph, h = 0.6 mm" --title "Blunt projectile, 12 mm Weldox 460 E: residual velocity" \
+    --label "csph, h = 0.3 mm, normalized gradient" \
+    --title "Blunt projectile, 12 mm Weldox 460 E: residual velocity" \
     --out "$MEDIA/perforation_weldox_residual.png"
-  "$CSPH" render "$W/run_003" --field damage --size 1000x800
-  cp "$W/run_003/png/damage_00008.png" "$MEDIA/perforation_weldox_300_damage_80us.png"
-  cp "$W/run_003/png/damage_00015.png" "$MEDIA/perforation_weldox_300_damage_150us.png"
+  run "$RUNS/weldox_300" configs/perforation_weldox_blunt.json --set 'bodies.0.velocity=[0,-300]' \
+    --set time.end_s=1.5e-4 --set time.end_after_perforation_s=null --set output.render.width=1000 \
+    --set output.render.height=800
+  cp "$RUNS/weldox_300/png/damage_00008.png" "$MEDIA/perforation_weldox_300_damage_80us.png"
+  cp "$RUNS/weldox_300/png/damage_00015.png" "$MEDIA/perforation_weldox_300_damage_150us.png"
   [[ $REUSE == 1 && -f $B/study.csv ]] ||
     { rm -rf "$B"; "$CSPH" study configs/ball_plate_jc.json --set resolution.h=4e-4 --out "$B" -q \
         --vary 'bodies.0.velocity=[0,-100],[0,-125],[0,-150],[0,-175],[0,-200],[0,-300]'; }

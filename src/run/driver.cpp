@@ -275,6 +275,19 @@ void remove_stale_temporaries(const fs::path& dir) {
       if (e.path().filename().string().find(".tmp") != std::string::npos) fs::remove(e.path(), ec);
 }
 
+// The body indices of a check's projectile (`body`) and target (-1 where the check names none).
+struct BodyPair {
+  int projectile = -1, target = -1;
+};
+BodyPair check_bodies(const SceneDesc& scene, const CheckDesc& c) {
+  BodyPair p;
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    if (scene.bodies[b].name == c.body) p.projectile = int(b);
+    if (!c.target.empty() && scene.bodies[b].name == c.target) p.target = int(b);
+  }
+  return p;
+}
+
 }  // namespace
 
 json DriverState::to_json() const {
@@ -596,6 +609,19 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   const long ck_every = scene.output.checkpoint_every_steps;
   res.status = "completed";
   std::optional<Instability> bad;
+  // time.end_after_perforation_s: the checks' (projectile, target) pairs, tested once a history
+  // interval; the countdown runs while every pair has perforated and no contact is active.
+  std::vector<BodyPair> perforation_pairs;
+  for (const auto& c : scene.checks) {
+    if (c.target.empty()) continue;
+    const BodyPair q = check_bodies(scene, c);
+    const bool seen = std::any_of(perforation_pairs.begin(), perforation_pairs.end(), [&](const BodyPair& o) {
+      return o.projectile == q.projectile && o.target == q.target;
+    });
+    if (!seen) perforation_pairs.push_back(q);
+  }
+  double next_perforation_test = sim.time(), end_early_at = -1.0, settled_at = -1.0;
+  bool ended_early = false;
   while (sim.time() < t_end * (1.0 - 1e-12) && (scene.max_steps == 0 || sim.step() < scene.max_steps)) {
     share_cores();
     const auto step_t0 = std::chrono::steady_clock::now();
@@ -623,7 +649,22 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       last_contact = sim.time();
     }
     track_overlap();
-    const bool last = sim.time() >= t_end * (1.0 - 1e-12);
+    if (scene.end_after_perforation_s && sim.time() >= next_perforation_test) {
+      next_perforation_test = sim.time() + scene.output.history_interval_s;
+      bool settled = !(sim.contact() && sim.contact()->active_pairs() > 0);
+      for (const auto& q : perforation_pairs)
+        settled = settled && perforation(sim.particles(), q.projectile, q.target,
+                                         scene.bodies[q.projectile].velocity.normalized())
+                                 .perforated;
+      if (!settled) {
+        end_early_at = settled_at = -1.0;
+      } else if (end_early_at < 0.0) {
+        settled_at = sim.time();
+        end_early_at = sim.time() + *scene.end_after_perforation_s;
+      }
+    }
+    ended_early = end_early_at >= 0.0 && sim.time() >= end_early_at * (1.0 - 1e-12);
+    const bool last = ended_early || sim.time() >= t_end * (1.0 - 1e-12);
     outputs(last);
     if (ck_every > 0 && sim.step() % ck_every == 0 && !energy_blowup) checkpoint();
     if (energy_blowup) {
@@ -668,8 +709,13 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
         std::fflush(stderr);
       }
     }
+    if (ended_early) break;
   }
   if (tty) std::fprintf(stderr, "\n");
+  if (ended_early && !opt.quiet)
+    std::fprintf(stderr, "csph: the run ended at t = %.6g s, %.3g s after every projectile had perforated its target "
+                         "with no contact active (time.end_after_perforation_s)\n",
+                 sim.time(), sim.time() - settled_at);
   if (team != solver_threads) omp_set_num_threads(team = solver_threads);
   const double loop_wall = wall() - loop_wall0;
   writer.finish();  // every frame on disk before the summary says how many
@@ -684,6 +730,9 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   s["particles"] = res.particles;
   s["steps"] = res.steps;
   s["time_s"] = sim.time();
+  if (ended_early)
+    s["ended_early"] = {{"reason", "perforated"}, {"settled_s", settled_at}, {"time_s", sim.time()},
+                        {"end_s", t_end}};
   s["wall_seconds"] = res.wall_seconds;
   s["particle_steps_per_second"] = double(res.particles) * double(res.steps) / std::max(res.wall_seconds, 1e-12);
   s["threads"] = omp_get_max_threads();
@@ -768,12 +817,9 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     ContactTimes facts{first_contact, last_contact, {}};
     for (const auto& c : scene.checks) {
       if (c.target.empty() || facts.perforated.count(perforation_key(c.body, c.target))) continue;  // once a pair
-      int pb = -1, tb = -1;
-      for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
-        if (scene.bodies[b].name == c.body) pb = int(b);
-        if (scene.bodies[b].name == c.target) tb = int(b);
-      }
-      const PerforationState st = perforation(sim.particles(), pb, tb, scene.bodies[pb].velocity.normalized());
+      const BodyPair q = check_bodies(scene, c);
+      const PerforationState st =
+          perforation(sim.particles(), q.projectile, q.target, scene.bodies[q.projectile].velocity.normalized());
       facts.perforated[perforation_key(c.body, c.target)] = st.perforated;
       s["perforation"][perforation_key(c.body, c.target)] = {
           {"projectile", c.body}, {"target", c.target}, {"perforated", st.perforated},

@@ -468,6 +468,15 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
     if (!checks->is_array()) root.fail("checks", "an array", nullptr);
     for (std::size_t k = 0; k < checks->size(); ++k) sc.checks.push_back(parse_check((*checks)[k], sc));
   }
+  if (time.has("end_after_perforation_s") && !time.is_null("end_after_perforation_s")) {  // null: to end_s
+    sc.end_after_perforation_s = time.number("end_after_perforation_s", std::nullopt, Bounds::range(0.0, 1e3));
+    const bool pairs = std::any_of(sc.checks.begin(), sc.checks.end(), [](const CheckDesc& c) { return !c.target.empty(); });
+    if (!pairs)
+      time.fail("end_after_perforation_s",
+                "a scene whose checks name a projectile and its target (metric \"perforated\" or "
+                "\"residual_velocity_mps\" with \"target\"): the run ends once they have perforated",
+                nullptr);
+  }
 
   const JsonNode out = root.at("output");
   sc.output.history_interval_s =

@@ -187,6 +187,10 @@ struct SceneDesc {
   std::optional<double> dt_s;  // fixed step, or
   double cfl = 0.3;            // CFL factor when dt_s is absent
   long max_steps = 0;          // 0: unlimited
+  // time.end_after_perforation_s: the run ends this long after every projectile–target pair of
+  // the checks has perforated with no contact active (the checks' verdicts are then settled);
+  // absent: the run goes to end_s.
+  std::optional<double> end_after_perforation_s;
 
   // artificial viscosity (Monaghan & Gingold)
   double visc_alpha = 1.0;

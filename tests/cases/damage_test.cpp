@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "material/damage.h"
@@ -28,8 +31,26 @@ json damaging_steel() {
 
 }  // namespace
 
-TEST_CASE("Johnson-Cook damage: a smooth bar in tension fails in its gauge at the law's strain",
-          "[case][damage]") {
+namespace {
+
+// A smooth round bar pulled in tension until its first particle fails (the two tests below).
+struct PulledBar {
+  double t_first = -1, t_grips = 0, z_first = 0, ep_mid = 0, ep_min = 1e300, ep_max = 0, triax = NAN;
+  double ep_between = 0;  // mean ε̄p of the particles between the markers at the first failure
+  double ef = 0;
+  std::vector<std::string> modules, fields;
+};
+
+std::string describe(const PulledBar& b) {
+  std::ostringstream o;
+  o << "first failure at " << b.t_first * 1e6 << " us (grip kinematics: " << b.t_grips * 1e6 << " us), z = "
+    << b.z_first * 1e3 << " mm; the middle's plastic strain then " << b.ep_mid << " (law: " << b.ef
+    << "), its particles' mean " << b.ep_between << ", the gauge's " << b.ep_min << " to " << b.ep_max
+    << "; mean triaxiality of the flowing middle " << b.triax;
+  return o.str();
+}
+
+PulledBar pull_bar(const std::string& gradient_correction) {
   // A round bar 3 mm across and 12 mm long (axisymmetric, ring kernel); its 1 mm ends are grips
   // moving apart at ±v = 25 m/s (boundary condition prescribed_velocity), and the 10 mm between
   // them starts in the plastic stretch v_z = v·z/5 mm, v_r = −ε̇ r/2, so no wave is launched:
@@ -39,7 +60,9 @@ TEST_CASE("Johnson-Cook damage: a smooth bar in tension fails in its gauge at th
   // the triaxiality of single particles spreads over 0.25–0.45), so with a triaxiality-
   // dependent ε_f the first particle to fail is the one whose noise is most tensile; the
   // timing test is kept free of that and the triaxiality is checked on its mean.
+  PulledBar out;
   const double v = 25.0, L0 = 10e-3, ef = 0.14;
+  out.ef = ef;
   const double sy_f = 400e6 + 1e9 * ef;  // flow stress at failure
   const json shape = {{"type", "cylinder"}, {"radius", 1.5e-3}, {"length", 12e-3}, {"center", {0.0, 0.0}}};
   json bar = test::body("bar", shape);
@@ -52,19 +75,15 @@ TEST_CASE("Johnson-Cook damage: a smooth bar in tension fails in its gauge at th
   // 31.0 µs; the middle of the gauge strains faster than the mean (the grips hold the bar's
   // ends from contracting), so it fails earlier than that.
   const double t_grips = L0 * (std::exp(ef + sy_f / 200e9) - 1.0) / (2.0 * v);
+  out.t_grips = t_grips;
   json sc = test::base_scene("axisymmetric", json::array({bar}), "csph", 1.5 * t_grips);
   sc["resolution"] = {{"h", 3e-4}, {"nph", 1.5}};
   sc["materials"] = {{"steel", mat}};
   sc["time"] = {{"end_s", 1.5 * t_grips}, {"cfl", 0.3}};
+  sc["kernel"] = {{"gradient_correction", gradient_correction}};
   Simulation sim(test::scene(sc));
-  const auto& mods = sim.modules();
-  CHECK(std::find(mods.begin(), mods.end(), "fracture_johnson_cook") != mods.end());
-  CHECK(std::find(mods.begin(), mods.end(), "fracture_pmin") == mods.end());
-  // The frames carry D and the failure flag (the renderer draws any of them by name).
-  std::vector<std::string> names;
-  for (const auto& f : registered_fields(sim)) names.push_back(f.name);
-  CHECK(std::find(names.begin(), names.end(), "damage") != names.end());
-  CHECK(std::find(names.begin(), names.end(), "failed") != names.end());
+  out.modules = sim.modules();
+  for (const auto& f : registered_fields(sim)) out.fields.push_back(f.name);
   auto& ps = sim.particles();
   const double rate = 2.0 * v / L0;
   for (std::size_t i = 0; i < ps.size(); ++i)
@@ -80,21 +99,28 @@ TEST_CASE("Johnson-Cook damage: a smooth bar in tension fails in its gauge at th
     if (better(hi, 1.5e-3)) hi = int(i);
   }
   const double gap0 = ps.x[hi][1] - ps.x[lo][1];
-  double t_first = -1, strain_at_first = 0, z_first = 0, triax_sum = 0, ep_min = 1e300, ep_max = 0;
+  double strain_at_first = 0, triax_sum = 0;
   long triax_n = 0;
-  while (sim.time() < 1.5 * t_grips && t_first < 0) {
+  while (sim.time() < 1.5 * t_grips && out.t_first < 0) {
     sim.advance();
     REQUIRE(!sim.check());
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (ps.failed[i] && t_first < 0) {
-        t_first = sim.time();
-        z_first = ps.x[i][1];
+      if (ps.failed[i] && out.t_first < 0) {
+        out.t_first = sim.time();
+        out.z_first = ps.x[i][1];
         strain_at_first = std::log((ps.x[hi][1] - ps.x[lo][1]) / gap0);
-        for (std::size_t k = 0; k < ps.size(); ++k)
+        long n_between = 0;
+        for (std::size_t k = 0; k < ps.size(); ++k) {
           if (std::abs(ps.x[k][1]) < 4.5e-3 && !ps.fixed[k]) {
-            ep_min = std::min(ep_min, ps.plastic_strain[k]);
-            ep_max = std::max(ep_max, ps.plastic_strain[k]);
+            out.ep_min = std::min(out.ep_min, ps.plastic_strain[k]);
+            out.ep_max = std::max(out.ep_max, ps.plastic_strain[k]);
           }
+          if (ps.x[k][1] > ps.x[lo][1] && ps.x[k][1] < ps.x[hi][1]) {
+            out.ep_between += ps.plastic_strain[k];
+            ++n_between;
+          }
+        }
+        out.ep_between /= double(std::max(n_between, 1L));
       }
       if (!ps.failed[i] && std::abs(ps.x[i][1]) < 2e-3 && ps.plastic_strain[i] > 0.01) {
         triax_sum += triaxiality(ps.p[i], ps.S[i]);
@@ -102,26 +128,56 @@ TEST_CASE("Johnson-Cook damage: a smooth bar in tension fails in its gauge at th
       }
     }
   }
-  const double triax = triax_n ? triax_sum / triax_n : NAN;
-  const double ep_mid = strain_at_first - sy_f / 200e9;
-  INFO("first failure at " << t_first * 1e6 << " us (grip kinematics: " << t_grips * 1e6 << " us), z = "
-                           << z_first * 1e3 << " mm; the middle's plastic strain then " << ep_mid
-                           << " (law: " << ef << "), the gauge's " << ep_min << " to " << ep_max
-                           << "; mean triaxiality of the flowing middle " << triax);
-  REQUIRE(t_first > 0);
+  out.triax = triax_n ? triax_sum / triax_n : NAN;
+  out.ep_mid = strain_at_first - sy_f / 200e9;
+  INFO("gradient " << gradient_correction << ": " << describe(out));
+  REQUIRE(out.t_first > 0);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Johnson-Cook damage: a smooth bar in tension fails in its gauge at the law's strain",
+          "[case][damage]") {
+  const PulledBar b = pull_bar("none");
+  const auto& mods = b.modules;
+  CHECK(std::find(mods.begin(), mods.end(), "fracture_johnson_cook") != mods.end());
+  CHECK(std::find(mods.begin(), mods.end(), "fracture_pmin") == mods.end());
+  // The frames carry D and the failure flag (the renderer draws any of them by name).
+  CHECK(std::find(b.fields.begin(), b.fields.end(), "damage") != b.fields.end());
+  CHECK(std::find(b.fields.begin(), b.fields.end(), "failed") != b.fields.end());
+  INFO(describe(b));
   // Uniform uniaxial tension: the middle's mean triaxiality is 1/3; 5 %, the mean's share of
   // the row-by-row pressure noise above (measured 0.345).
-  CHECK(triax == Approx(1.0 / 3.0).epsilon(0.05));
+  CHECK(b.triax == Approx(1.0 / 3.0).epsilon(0.05));
   // When: the first particle fails as the gauge's most strained particle reaches ε_f (1 %:
   // one step's strain increment is 1e-4 of it), and then the kinematic plastic strain of the
   // middle, ln(gap/gap0) − σ_y/E between the markers, is ε_f to 6 %: measured 0.1475, 5.4 %
   // above every particle's ε̄p (0.057–0.140 over the gauge) — the ring kernel's strain rate
   // reads about 5 % low on this stretched lattice, so a bar fails about 5 % later in
   // kinematic strain than the law says (docs/scene.md, "fracture").
-  CHECK(ep_max == Approx(ef).epsilon(0.01));
-  CHECK(ep_mid == Approx(ef).epsilon(0.06));
+  CHECK(b.ep_max == Approx(b.ef).epsilon(0.01));
+  CHECK(b.ep_mid == Approx(b.ef).epsilon(0.06));
   // Where: in the gauge, not at a grip (the grips start at |z| = 5 mm).
-  CHECK(std::abs(z_first) < 4.5e-3);
+  CHECK(std::abs(b.z_first) < 4.5e-3);
+}
+
+TEST_CASE("Johnson-Cook damage: with the normalized gradient the bar fails at the law's kinematic strain",
+          "[case][damage]") {
+  // The same bar with kernel.gradient_correction = "normalized": the particles' strain rates
+  // are exact for a linear velocity field, so the plastic strain the particles between the
+  // markers carry is the kinematic one, ln(gap/gap0) − σ_y/E: to 2 % (measured 0.3 %: 0.1325
+  // against 0.1328). With the paper's plain sums (test above) the same particles carry 15 %
+  // less than the kinematic strain (0.1250 against 0.1475), so damage, which adds up ε̄p,
+  // lags the deformation by as much: the first particle fails at 27.1 µs instead of 24.5 µs.
+  // (Either way the first to fail is at z ≈ −3.6 to −3.8 mm, where the gauge meets the grips'
+  // constraint and strains fastest; so its ε_f is reached before the middle's.)
+  const PulledBar b = pull_bar("normalized");
+  INFO(describe(b));
+  CHECK(b.triax == Approx(1.0 / 3.0).epsilon(0.05));
+  CHECK(b.ep_max == Approx(b.ef).epsilon(0.01));
+  CHECK(b.ep_between == Approx(b.ep_mid).epsilon(0.02));
+  CHECK(std::abs(b.z_first) < 4.5e-3);
 }
 
 TEST_CASE("Johnson-Cook damage refuses a material it cannot grow in", "[case][damage]") {

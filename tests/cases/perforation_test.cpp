@@ -1,13 +1,18 @@
 // Perforation with Johnson–Cook damage: the blunt projectile on a 12 mm Weldox 460 E plate
 // (configs/perforation_weldox_blunt.json; Børvik et al. 1999, 2002) and the paper's ball-plate
 // case with damage (configs/ball_plate_jc.json). docs/perforation.md.
+#include <sys/wait.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "csv_support.h"
 #include "run/ballistic.h"
 #include "run_support.h"
 
@@ -20,6 +25,8 @@ struct Shot {
   std::string status;
   bool perforated = false;
   double residual = 0.0;  // m/s along the flight, 0 unless perforated
+  double end_time = 0.0;  // s, where the run ended
+  bool ended_early = false;  // time.end_after_perforation_s ended it
 };
 
 const json* check_row(const json& summary, const std::string& name) {
@@ -37,6 +44,8 @@ Shot fire(const std::string& config, double speed, const std::vector<std::string
   const json s = json::parse(in);
   Shot out;
   out.status = r.status;
+  out.end_time = s.at("time_s").get<double>();
+  out.ended_early = s.contains("ended_early");
   if (const json* c = check_row(s, "perforated"); c && c->at("value").is_number()) out.perforated = c->at("value").get<double>() > 0.5;
   if (const json* c = check_row(s, "residual_velocity"); c && c->at("value").is_number()) out.residual = c->at("value").get<double>();
   return out;
@@ -67,42 +76,88 @@ TEST_CASE("perforation, coarse: the blunt projectile perforates the 12 mm plate 
   // Far above the limit the residual velocity tends to Recht–Ipson's a·v_i (the plug's share of
   // the momentum): at 600 m/s a·sqrt(v_i² − v_bl²) = 496 m/s for the measured v_bl. A coarse
   // run's higher limit lowers it (h = 0.6 mm: v_bl 240 m/s, the residuals 12–25 % low at
-  // 300–400 m/s, docs/perforation.md): within 20 %; measured 452.9 m/s (−8.7 %), 48 s for both.
+  // 300–400 m/s, docs/perforation.md): within 20 %; measured 456.0 m/s (−8.1 %; 452.9 m/s with the
+  // plain sums). The two runs take about 11 s (the 600 m/s one ends at 58.5 µs, below).
   CHECK(fast.residual == Approx(kRechtIpsonA * std::sqrt(600.0 * 600.0 - kBorvikLimit * kBorvikLimit)).epsilon(0.2));
+  // time.end_after_perforation_s (10 µs in the scene): the perforating run ends early, once the
+  // projectile is through with no contact active; the one that stops runs to the end.
+  INFO("600 m/s ended at " << fast.end_time * 1e6 << " us; 150 m/s at " << slow.end_time * 1e6 << " us");
+  CHECK(fast.ended_early);
+  CHECK(fast.end_time < 1.5e-4);
+  CHECK_FALSE(slow.ended_early);
+  CHECK(slow.end_time >= 1.5e-4 * (1.0 - 1e-12));  // the last step may overshoot end_s
 }
 
-TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt projectile on 12 mm Weldox 460 E",
-          "[long][perforation][!mayfail]") {
-  // The scene's resolution (h = 0.6 mm, 30 particles across the plate), six impact speeds, the
-  // Recht–Ipson fit of the simulated residual velocities (a, p free; src/run/ballistic.h).
-  // Measured (Børvik et al. 2002, Part I): v_bl = 184.5 m/s. Tolerances: the tests' own scatter
-  // about their fit is a few m/s and their v_bl is bracketed by shots ~5 m/s apart, but the
-  // model's constants (fitted to smooth and notched bars, not to these tests) and the uncoupled-
-  // or-coupled choice of the damage move a simulated limit by more: LS-DYNA with these constants
-  // gave limits within about 10 % of the test's (Børvik et al. 2002, Part II). So: v_bl within
-  // 10 %, and the residual velocity at 300 m/s within 15 % of Recht–Ipson's with the measured
-  // limit and a = m_p/(m_p + m_plug) (205.7 m/s; the measured residuals were not at hand, docs/perforation.md).
-  // Known gap (measured, docs/perforation.md): at this resolution the SPH shear band is 2h =
-  // 1.2 mm wide against a real adiabatic band of tenths of a millimetre, and takes more energy:
-  // the study of these six speeds gave v_bl = 240.0 m/s (+30 %) and 153.9 m/s at 300 m/s
-  // (−25 %); at h = 0.4 mm two runs put the limit at 219–222 m/s (+19 %), at h = 0.3 mm two at
-  // 216–219 m/s (+17–19 %): refinement alone levels off near 215 m/s, so the band's width is not
-  // the whole gap (docs/perforation.md lists what is left to try).
-  std::vector<BallisticPoint> pts;
+// The [long] checks against the measured limit (Børvik et al. 2002, Part I): v_bl = 184.5 m/s.
+// Tolerances: the tests' own scatter about their fit is a few m/s and their v_bl is bracketed
+// by shots ~5 m/s apart, but the model's constants (fitted to smooth and notched bars, not to
+// these tests) move a simulated limit by more: LS-DYNA with these constants gave limits within
+// about 10 % of the tests' (Børvik et al. 2002, Part II). So: v_bl within 10 %, and the residual
+// velocity at 300 m/s within 15 % of Recht–Ipson's with the measured limit and a = m_p/(m_p +
+// m_plug) (205.7 m/s; the measured residuals were not at hand, docs/perforation.md).
+namespace {
+
+struct Curve {
+  std::vector<BallisticPoint> points;
   double residual_300 = NAN;
-  for (double v : {200.0, 225.0, 250.0, 300.0, 350.0, 400.0}) {
-    const Shot s = fire("perforation_weldox_blunt.json", v, {}, "perforation_" + std::to_string(int(v)));
-    INFO(v << " m/s: " << s.status);
-    CHECK(s.status == "completed");
-    pts.push_back({v, s.perforated ? s.residual : 0.0});
-    if (v == 300.0) residual_300 = s.residual;
-  }
-  const RechtIpsonFit fit = fit_recht_ipson(pts);
   std::string table;
-  for (const auto& p : pts) table += std::to_string(p.impact_speed) + " -> " + std::to_string(p.residual_speed) + "; ";
-  INFO(table << "Recht-Ipson fit: a = " << fit.a << ", p = " << fit.p << ", v_bl = " << fit.ballistic_limit
-             << " m/s (rms " << fit.rms << ")");
+  bool all_completed = true;
+};
+
+// The impact speeds through `csph study` (runs at once, a core each), the scene's options with
+// `sets` over them; each run's residual velocity (0 unless perforated) from study.csv.
+Curve study_curve(const std::vector<double>& speeds, const std::vector<std::string>& sets, const std::string& dir_name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(CSPH_BINARY_DIR) / dir_name;
+  fs::remove_all(dir);
+  std::string vary = "bodies.0.velocity=";
+  for (std::size_t k = 0; k < speeds.size(); ++k) vary += (k ? ",[0," : "[0,") + std::to_string(-speeds[k]) + "]";
+  std::string cmd = std::string("\"") + CSPH_EXECUTABLE + "\" study \"" + test::config("perforation_weldox_blunt.json") +
+                    "\" --out \"" + dir.string() + "\" --quiet --vary '" + vary + "'";
+  for (const auto& s : sets) cmd += " --set '" + s + "'";
+  const int status = std::system(cmd.c_str());
+  Curve c;
+  REQUIRE(WIFEXITED(status));
+  for (const auto& row : test::read_csv_rows((dir / "study.csv").string())) {
+    const double v = -std::stod(row.at("bodies.0.velocity").substr(row.at("bodies.0.velocity").find(',') + 1));
+    const bool perforated = row.at("perforated.value") == "1";
+    const double vr = perforated ? std::stod(row.at("residual_velocity.value")) : 0.0;
+    c.all_completed = c.all_completed && row.at("status") == "completed";
+    c.points.push_back({v, vr});
+    if (v == 300.0) c.residual_300 = vr;
+    c.table += std::to_string(int(v)) + " -> " + std::to_string(vr) + " (" + row.at("status") + "); ";
+  }
+  return c;
+}
+
+void check_curve(const Curve& c) {
+  const RechtIpsonFit fit = fit_recht_ipson(c.points);
+  INFO(c.table << "Recht-Ipson fit: a = " << fit.a << ", p = " << fit.p << ", v_bl = " << fit.ballistic_limit
+               << " m/s (rms " << fit.rms << ")");
+  CHECK(c.all_completed);
   CHECK(fit.ballistic_limit == Approx(kBorvikLimit).epsilon(0.10));
   const double ri_300 = kRechtIpsonA * std::sqrt(300.0 * 300.0 - kBorvikLimit * kBorvikLimit);
-  CHECK(residual_300 == Approx(ri_300).epsilon(0.15));
+  CHECK(c.residual_300 == Approx(ri_300).epsilon(0.15));
+}
+
+}  // namespace
+
+TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt projectile on 12 mm Weldox 460 E",
+          "[long][perforation]") {
+  // The scene (normalized velocity gradient) at h = 0.3 mm (60 particles across the plate,
+  // 35,000 in all), four speeds to 200 µs, two runs at once: about 40 minutes on two cores.
+  // Measured: docs/perforation.md ("Result: the scene, h = 0.3 mm").
+  check_curve(study_curve({200.0, 225.0, 250.0, 300.0}, {"resolution.h=3e-4", "time.end_s=2e-4"}, "perforation_h03"));
+}
+
+TEST_CASE("perforation, the paper's plain sums: the ballistic limit of the blunt projectile on 12 mm Weldox 460 E",
+          "[long][perforation][!mayfail]") {
+  // Known gap: the same checks with the paper's plain kernel sums (kernel.gradient_correction
+  // "none") at the scene's h = 0.6 mm, six speeds: the particles' strain rates read low at the
+  // plate's faces and the plastic strain lags the deformation (15 % in the tensile bar,
+  // tests/cases/damage_test.cpp), so damage lags too. Measured: v_bl = 240.0 m/s (+30 %), 153.9
+  // m/s at 300 m/s (−25 %); at h = 0.4 mm 219–222 m/s, at h = 0.3 mm 216–219 m/s: refinement
+  // alone levels off near 215 m/s (+17 %). The normalized gradient (test above) is the remedy.
+  check_curve(study_curve({200.0, 225.0, 250.0, 300.0, 350.0, 400.0}, {"kernel.gradient_correction=\"none\""},
+                          "perforation_plain_h06"));
 }
