@@ -327,7 +327,7 @@ perforation_media() {
     --set time.end_s=1.5e-4 --set time.end_after_perforation_s=null --set output.render.width=1000 \
     --set output.render.height=800
   cp "$RUNS/weldox_300/png/damage_00008.png" "$MEDIA/perforation_weldox_300_damage_80us.png"
-  cp "$RUNS/weldox_300/png/damage_00015.png" "$MEDIA/perforation_weldox_300_damage_150us.png"
+  cp "$RUNS/weldox_300/png/damage_00014.png" "$MEDIA/perforation_weldox_300_damage_140us.png"
   [[ $REUSE == 1 && -f $B/study.csv ]] ||
     { rm -rf "$B"; "$CSPH" study configs/ball_plate_jc.json --set resolution.h=4e-4 --out "$B" -q \
         --vary 'bodies.0.velocity=[0,-100],[0,-125],[0,-150],[0,-175],[0,-200],[0,-300]'; }
