@@ -151,7 +151,7 @@ TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt
   // (a, p free) gives v_bl = 211.5 m/s (+14.6 %, a = 0.73, p = 2.81: three perforating points
   // for three parameters, so p is poorly held; with Recht–Ipson's p = 2 the limit falls to the
   // bracket's lower end, 200 m/s); the residual at 300 m/s is 9.8 % below Recht–Ipson's, within
-  // its 15 %. With 350 m/s too (240.4 m/s, run apart) the fit gives 204.6 m/s (+10.9 %, p =
+  // its 15 %. With 350 m/s too (240.4 m/s, run apart) the fit gives 204.5 m/s (+10.9 %, p =
   // 2.23): the gap is about 11 %. (400 m/s went unstable at the projectile's corner.) The plain
   // sums at this resolution: 216–219 m/s (the test below). What is left: docs/perforation.md.
   check_curve(study_curve({200.0, 225.0, 250.0, 300.0}, {"resolution.h=3e-4", "time.end_s=2e-4"}, "perforation_h03"));
