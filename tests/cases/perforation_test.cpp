@@ -75,8 +75,8 @@ TEST_CASE("perforation, coarse: the blunt projectile perforates the 12 mm plate 
   CHECK(fast.perforated);
   // Far above the limit the residual velocity tends to Recht–Ipson's a·v_i (the plug's share of
   // the momentum): at 600 m/s a·sqrt(v_i² − v_bl²) = 496 m/s for the measured v_bl. A coarse
-  // run's higher limit lowers it (h = 0.6 mm: v_bl 240 m/s, the residuals 12–25 % low at
-  // 300–400 m/s, docs/perforation.md): within 20 %; measured 456.0 m/s (−8.1 %; 452.9 m/s with the
+  // run's higher limit lowers it (h = 0.6 mm with the plain sums: v_bl 240 m/s, the residuals
+  // 12–25 % low at 300–400 m/s, docs/perforation.md): within 20 %; measured 456.0 m/s (−8.1 %; 452.9 m/s with the
   // plain sums). The two runs take about 11 s (the 600 m/s one ends at 58.5 µs, below).
   CHECK(fast.residual == Approx(kRechtIpsonA * std::sqrt(600.0 * 600.0 - kBorvikLimit * kBorvikLimit)).epsilon(0.2));
   // time.end_after_perforation_s (10 µs in the scene): the perforating run ends early, once the
