@@ -620,7 +620,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     });
     if (!seen) perforation_pairs.push_back(q);
   }
-  double next_perforation_test = sim.time(), end_early_at = -1.0, settled_at = -1.0;
+  double next_perforation_test = sim.time(), settled_at = -1.0;  // settled_at < 0: not settled
   bool ended_early = false;
   while (sim.time() < t_end * (1.0 - 1e-12) && (scene.max_steps == 0 || sim.step() < scene.max_steps)) {
     share_cores();
@@ -656,14 +656,11 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
         settled = settled && perforation(sim.particles(), q.projectile, q.target,
                                          scene.bodies[q.projectile].velocity.normalized())
                                  .perforated;
-      if (!settled) {
-        end_early_at = settled_at = -1.0;
-      } else if (end_early_at < 0.0) {
-        settled_at = sim.time();
-        end_early_at = sim.time() + *scene.end_after_perforation_s;
-      }
+      if (!settled) settled_at = -1.0;
+      else if (settled_at < 0.0) settled_at = sim.time();
     }
-    ended_early = end_early_at >= 0.0 && sim.time() >= end_early_at * (1.0 - 1e-12);
+    ended_early = settled_at >= 0.0 &&
+                  sim.time() >= (settled_at + *scene.end_after_perforation_s) * (1.0 - 1e-12);
     const bool last = ended_early || sim.time() >= t_end * (1.0 - 1e-12);
     outputs(last);
     if (ck_every > 0 && sim.step() % ck_every == 0 && !energy_blowup) checkpoint();

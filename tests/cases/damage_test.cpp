@@ -167,7 +167,8 @@ TEST_CASE("Johnson-Cook damage: with the normalized gradient the bar fails at th
   // The same bar with kernel.gradient_correction = "normalized": the particles' strain rates
   // are exact for a linear velocity field, so the plastic strain the particles between the
   // markers carry is the kinematic one, ln(gap/gap0) − σ_y/E: to 2 % (measured 0.3 %: 0.1325
-  // against 0.1328). With the paper's plain sums (test above) the same particles carry 15 %
+  // against 0.1328; 2 % is a seventh of the plain sums' shortfall, so the check tells the two
+  // apart). With the paper's plain sums (test above) the same particles carry 15 %
   // less than the kinematic strain (0.1250 against 0.1475), so damage, which adds up ε̄p,
   // lags the deformation by as much: the first particle fails at 27.1 µs instead of 24.5 µs.
   // (Either way the first to fail is at z ≈ −3.6 to −3.8 mm, where the gauge meets the grips'
