@@ -52,6 +52,8 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
     const Sym4& S = ps.S[i];
     sr[i] = {(ps.p[i] - S.rr) * ir2, (ps.p[i] - S.zz) * ir2, -S.rz * ir2, (ps.p[i] - S.tt) * ir2};
   }
+  std::vector<double> vf;  // the viscosity's factor per particle (1, or Balsara's)
+  viscosity_factors(ps, prm, vf);
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n; ++i) {
@@ -91,7 +93,7 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
         const double mu = h * vd / (d2 + eps_h2);
         const double cbar = 0.5 * (ci + ps.cs[j]);
         const double rhobar = 0.5 * (rhoi + ps.rho[j]);
-        pi_ij = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+        pi_ij = (-0.5 * (vf[i] + vf[j]) * alpha * cbar * mu + beta * mu * mu) / rhobar;
         mumax = std::max(mumax, -mu);
       }
 
@@ -191,6 +193,13 @@ const char* to_string(KernelType k) {
   return "?";
 }
 
+void viscosity_factors(const ParticleSet& ps, const ContinuumParams& prm, std::vector<double>& f) {
+  const int n = int(ps.size());
+  f.resize(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) f[i] = prm.balsara ? balsara_factor(ps, i, prm.h) : 1.0;
+}
+
 bool area_weighted(const ContinuumParams& prm) {
   return prm.geometry == Geometry::axisymmetric && prm.kernel != KernelType::gaussian_ring;
 }
@@ -270,7 +279,7 @@ Loop on_active_isa(Loop portable, Loop v3, Loop v4) {
 }
 
 // Fields of the particle records (pair_kernels.h): one set for both formulations.
-enum Field { kR, kZ, kUr, kUz, kM, kRho, kIrho, kCs, kSrr, kSzz, kSrz, kStt, kIeta, kArea, kRt };
+enum Field { kR, kZ, kUr, kUz, kM, kRho, kIrho, kCs, kSrr, kSzz, kSrz, kStt, kIeta, kArea, kRt, kVf };
 
 // Fills the records (the stresses as σ/ρ^rho_power, compression-positive; `extra(q, i)` adds a
 // formulation's own fields) and the inputs both loops share.
@@ -289,6 +298,7 @@ double* fill_inputs(ParticleSet& ps, const NeighborList& nl, const ContinuumPara
     const Sym4& S = ps.S[i];
     q[kSrr] = (ps.p[i] - S.rr) * s; q[kSzz] = (ps.p[i] - S.zz) * s;
     q[kSrz] = -S.rz * s;            q[kStt] = (ps.p[i] - S.tt) * s;
+    q[kVf] = prm.balsara ? balsara_factor(ps, i, prm.h) : 1.0;
     extra(q, i);
   }
   in.n = n;
@@ -297,6 +307,7 @@ double* fill_inputs(ParticleSet& ps, const NeighborList& nl, const ContinuumPara
   in.r = P + kR; in.z = P + kZ; in.ur = P + kUr; in.uz = P + kUz; in.m = P + kM;
   in.rho = P + kRho; in.cs = P + kCs;
   in.srr = P + kSrr; in.szz = P + kSzz; in.srz = P + kSrz; in.stt = P + kStt;
+  in.vf = P + kVf;
   in.h = prm.h; in.alpha = prm.alpha; in.beta = prm.beta;
   in.energy = prm.energy;
   in.correct = prm.correct_gradient;

@@ -14,6 +14,7 @@
 // Inputs per particle: x, v, m, ρ, P, c, S; outputs: dv/dt, dρ/dt, de/dt, D, Ω_rz, max |μ_ij|.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,26 @@ struct ContinuumParams {
   // (zeroth-order consistency there; radial momentum has no conservation law in axisymmetry, the
   // axial equation is untouched), and its power is returned to e, so energy stays exact.
   bool axis_correction = false;
+  // Viscosity shear correction (viscosity.shear_correction "balsara"; Balsara 1995, J. Comput.
+  // Phys. 121, 357): the linear term of Π_ij, −α c̄ μ/ρ̄, is multiplied by (f_i + f_j)/2 with
+  // f = |∇·v| / (|∇·v| + |∇×v| + 1e-4 c/h), from each particle's velocity gradient of the last
+  // evaluation (D, spin). f → 1 in compression and shocks, → 0 in shear, rotation and
+  // isochoric (plastic) flow, where the linear term acts as a spurious shear viscosity
+  // ν ≈ α c h/8 (docs/perforation.md). The quadratic term β μ²/ρ̄ is kept whole: it matters only
+  // where pairs close at a fair fraction of the sound speed, and it is what keeps particles from
+  // interpenetrating there (debris crushed at a projectile's corner). false = the paper's (f = 1).
+  bool balsara = false;
 };
+
+// Balsara's factor of particle i from its last velocity gradient (see ContinuumParams::balsara):
+// ∇·v = tr D (with the hoop rate), |∇×v| = 2|Ω_rz|.
+inline double balsara_factor(const ParticleSet& ps, int i, double h) {
+  const Sym4& D = ps.D[i];
+  const double div = std::abs(D.rr + D.zz + D.tt), curl = 2.0 * std::abs(ps.spin[i]);
+  return div / (div + curl + 1e-4 * ps.cs[i] / h);
+}
+// Every particle's factor (1 when the correction is off), in `f`.
+void viscosity_factors(const ParticleSet& ps, const ContinuumParams& prm, std::vector<double>& f);
 
 // Evaluates the rates of every particle from the neighbour list (which holds, for the ring
 // kernel, each particle itself). Overwrites dv, drho, de, D, spin, mu_max.

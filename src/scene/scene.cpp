@@ -329,6 +329,7 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
   if (auto vis = root.child("viscosity")) {
     sc.visc_alpha = vis->number("alpha", 1.0, Bounds::range(0.0, 100.0));
     sc.visc_beta = vis->number("beta", 1.0, Bounds::range(0.0, 100.0));
+    sc.visc_shear_correction = vis->string("shear_correction", "none", {"none", "balsara"});
   }
   sc.threads = int(root.integer("threads", 0, 0, 1024));
 

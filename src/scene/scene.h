@@ -195,6 +195,7 @@ struct SceneDesc {
   // artificial viscosity (Monaghan & Gingold)
   double visc_alpha = 1.0;
   double visc_beta = 1.0;
+  std::string visc_shear_correction = "none";  // "none" (paper) | "balsara" (ContinuumParams::balsara)
 
   int threads = 0;  // 0: OpenMP default
 

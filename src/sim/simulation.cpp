@@ -76,6 +76,7 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   cprm_.cutoff = scene_.kernel_cutoff;
   cprm_.alpha = scene_.visc_alpha;
   cprm_.beta = scene_.visc_beta;
+  cprm_.balsara = scene_.visc_shear_correction == "balsara";
   cprm_.energy = true;
   cprm_.correct_gradient = scene_.gradient_correction == "normalized";
   cprm_.axis_correction = scene_.axis_correction == "uniform_stress" && cprm_.kernel == KernelType::gaussian_ring;

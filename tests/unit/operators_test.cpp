@@ -230,3 +230,53 @@ TEST_CASE("ring kernel: the axis correction balances a uniform stress on the fir
     CHECK(row_plain[0] > 0.01);  // the gap the correction closes
   }
 }
+
+TEST_CASE("Balsara's switch: the viscosity's heating vanishes in simple shear and stays in compression",
+          "[unit][operators]") {
+  // viscosity.shear_correction "balsara" (ContinuumParams::balsara): the linear term of Π_ij ×
+  // (f_i + f_j)/2 with f = |∇·v| / (|∇·v| + |∇×v| + 1e-4 c/h) from the last evaluation's D and
+  // spin. Without it the Monaghan–Gingold viscosity heats a simple shear v = (0, γ r), which has
+  // no compression (∇·v = 0): the spurious shear viscosity the switch removes. de/dt here is the
+  // viscous heating alone (no stress), so its ratio with and without the switch is the pair-mean
+  // factor for the linear term (α = 1, β = 0) and exactly 1 for the quadratic one (α = 0, β = 1).
+  for (Geometry g : {Geometry::axisymmetric, Geometry::plane_strain}) {
+    Block b = make_block(g, 3.0);
+    const double c_h = 1e-4 * b.ps.cs[0] / b.prm.h;  // Balsara's floor, 1e-4 c/h = 5,000 1/s
+    auto heating = [&](bool balsara, double alpha, double beta) {
+      ContinuumParams prm = b.prm;
+      prm.alpha = alpha;
+      prm.beta = beta;
+      prm.balsara = false;
+      continuum_rates(b.ps, b.nl, prm);  // D and spin of this field (what the switch reads)
+      prm.balsara = balsara;
+      continuum_rates(b.ps, b.nl, prm);
+      return b.ps.de;
+    };
+    // Simple shear, γ = 1e5 1/s: ∇·v = 0, |∇×v| = γ, so f = 0 to the gradient's round-off.
+    const double gamma = 1e5;
+    for (std::size_t i = 0; i < b.ps.size(); ++i) b.ps.v[i] = Vec2(0.0, gamma * b.ps.x[i][0]);
+    const std::vector<double> shear_plain = heating(false, 1, 0), shear_bal = heating(true, 1, 0);
+    const std::vector<double> quad_plain = heating(false, 0, 1), quad_bal = heating(true, 0, 1);
+    // Uniaxial compression v = (0, −ε̇ z), ε̇ = 1e6 1/s: ∇×v = 0, f = ε̇/(ε̇ + 1e-4 c/h) = 0.995.
+    const double rate = 1e6, f_exact = rate / (rate + c_h);
+    for (std::size_t i = 0; i < b.ps.size(); ++i) b.ps.v[i] = Vec2(0.0, -rate * b.ps.x[i][1]);
+    const std::vector<double> comp_plain = heating(false, 1, 0), comp_bal = heating(true, 1, 0);
+    double shear_ratio = 0.0, comp_err = 0.0, quad_err = 0.0, shear_min = 1e300, quad_min = 1e300;
+    for (std::size_t i = 0; i < b.ps.size(); ++i) {
+      if (!interior(b, i, false)) continue;
+      shear_min = std::min(shear_min, shear_plain[i]);
+      quad_min = std::min(quad_min, quad_plain[i]);
+      shear_ratio = std::max(shear_ratio, std::abs(shear_bal[i] / shear_plain[i]));
+      quad_err = std::max(quad_err, std::abs(quad_bal[i] / quad_plain[i] - 1.0));
+      comp_err = std::max(comp_err, std::abs(comp_bal[i] / comp_plain[i] / f_exact - 1.0));
+    }
+    INFO(to_string(g) << ": shear heating of the linear term without the switch ≥ " << shear_min
+                      << " W/kg, with it at most " << shear_ratio << " of that; quadratic term: ≥ " << quad_min
+                      << " W/kg, changed by " << quad_err << "; compression: worst |ratio/f − 1| " << comp_err);
+    CHECK(shear_min > 0.0);     // the plain viscosity does heat a shear (the defect)
+    CHECK(shear_ratio < 1e-3);  // the switch: ∇·v/|∇×v| is the lattice's round-off there
+    CHECK(quad_min > 0.0);
+    CHECK(quad_err < 1e-12);    // the quadratic term is not switched
+    CHECK(comp_err < 2e-3);     // ε̇ from the sums to 1e-4 (above); f_j of a neighbour by the edge within 1e-3
+  }
+}

@@ -57,6 +57,9 @@ test::LatticeBlock jittered_block(ContinuumParams prm) {
     b.ps.p[i] = 1e8 * u(rng);
     b.ps.S[i] = Sym4{5e7 * u(rng), 5e7 * u(rng), 5e7 * u(rng), 5e7 * u(rng)};
     b.ps.cs[i] = 5000.0 * (1.0 + 0.1 * u(rng));
+    // the last evaluation's gradient, which Balsara's switch reads: f from 0 to 1 over the block
+    b.ps.D[i] = Sym4{1e5 * u(rng), 1e5 * u(rng), 1e5 * u(rng), 1e5 * u(rng)};
+    b.ps.spin[i] = 1e5 * u(rng);
   }
   b.prm.alpha = 1.0;
   b.prm.beta = 1.0;
@@ -108,25 +111,27 @@ void check_all_paths(ContinuumParams prm, const std::string& label) {
 }  // namespace
 
 TEST_CASE("vectorised ring-kernel loop equals the scalar loop on every instruction set", "[unit][isa]") {
-  for (int opt = 0; opt < 4; ++opt) {
+  for (int opt = 0; opt < 5; ++opt) {
     ContinuumParams prm;
     prm.geometry = Geometry::axisymmetric;
     prm.kernel = KernelType::gaussian_ring;
     prm.cutoff = opt == 3 ? 3.0 : 2.0;
     prm.correct_gradient = opt & 1;
     prm.axis_correction = opt & 2;
+    prm.balsara = opt == 4;  // viscosity.shear_correction "balsara"
     check_all_paths(prm, "ring kernel, option set " + std::to_string(opt));
   }
 }
 
 TEST_CASE("vectorised area-weighted loop equals the scalar loop on every instruction set", "[unit][isa]") {
   for (KernelType k : {KernelType::wendland_c2, KernelType::cubic_spline})
-    for (bool correct : {false, true}) {
+    for (int opt = 0; opt < 3; ++opt) {
       ContinuumParams prm;
       prm.geometry = Geometry::axisymmetric;
       prm.kernel = k;
-      prm.correct_gradient = correct;
-      check_all_paths(prm, std::string(to_string(k)) + (correct ? ", normalized" : ", plain"));
+      prm.correct_gradient = opt == 1;
+      prm.balsara = opt == 2;
+      check_all_paths(prm, std::string(to_string(k)) + (opt == 1 ? ", normalized" : opt == 2 ? ", Balsara" : ", plain"));
     }
 }
 
