@@ -56,7 +56,10 @@ struct ContinuumParams {
   // isochoric (plastic) flow, where the linear term acts as a spurious shear viscosity
   // ν ≈ α c h/8 (docs/perforation.md). The quadratic term β μ²/ρ̄ is kept whole: it matters only
   // where pairs close at a fair fraction of the sound speed, and it is what keeps particles from
-  // interpenetrating there (debris crushed at a projectile's corner). false = the paper's (f = 1).
+  // interpenetrating there (debris crushed at a projectile's corner). The linear term also damps
+  // the particles' noise in plastic flow: without it a bent plate's particles paired up into
+  // voids (docs/perforation.md, "Balsara's switch"), so no scene uses it yet. false = the
+  // paper's (f = 1).
   bool balsara = false;
 };
 
