@@ -52,14 +52,14 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
     const Sym4& S = ps.S[i];
     sr[i] = {(ps.p[i] - S.rr) * ir2, (ps.p[i] - S.zz) * ir2, -S.rz * ir2, (ps.p[i] - S.tt) * ir2};
   }
-  std::vector<double> vf;  // the viscosity's factor per particle (1, or Balsara's)
-  viscosity_factors(ps, prm, vf);
+  std::vector<double> cv;  // the viscosity's sound speed per particle: c, or c·f with Balsara's f
+  viscosity_sound_speeds(ps, prm, cv);
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n; ++i) {
     const double ri = ps.x[i][0], zi = ps.x[i][1];
     const double uri = ps.v[i][0], uzi = ps.v[i][1];
-    const double rhoi = ps.rho[i], ci = ps.cs[i];
+    const double rhoi = ps.rho[i];
     const SigmaOverRho2 si = sr[i];
     double ar = 0, az = 0, evis = 0, mumax = 0;
     double Lrr = 0, Lrz = 0, Lzr = 0, Lzz = 0, Ltt = 0;  // V_j-weighted: velocity gradient
@@ -91,9 +91,9 @@ void rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumParams& 
       const double vd = (uri - urj) * dr + uzij * dz;
       if (viscous && vd < 0.0) {
         const double mu = h * vd / (d2 + eps_h2);
-        const double cbar = 0.5 * (ci + ps.cs[j]);
+        const double cbar = 0.5 * (cv[i] + cv[j]);
         const double rhobar = 0.5 * (rhoi + ps.rho[j]);
-        pi_ij = (-0.5 * (vf[i] + vf[j]) * alpha * cbar * mu + beta * mu * mu) / rhobar;
+        pi_ij = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
         mumax = std::max(mumax, -mu);
       }
 
@@ -193,11 +193,11 @@ const char* to_string(KernelType k) {
   return "?";
 }
 
-void viscosity_factors(const ParticleSet& ps, const ContinuumParams& prm, std::vector<double>& f) {
+void viscosity_sound_speeds(const ParticleSet& ps, const ContinuumParams& prm, std::vector<double>& c) {
   const int n = int(ps.size());
-  f.resize(n);
+  c.resize(n);
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) f[i] = prm.balsara ? balsara_factor(ps, i, prm.h) : 1.0;
+  for (int i = 0; i < n; ++i) c[i] = prm.balsara ? ps.cs[i] * balsara_factor(ps, i, prm.h) : ps.cs[i];
 }
 
 bool area_weighted(const ContinuumParams& prm) {
@@ -279,7 +279,7 @@ Loop on_active_isa(Loop portable, Loop v3, Loop v4) {
 }
 
 // Fields of the particle records (pair_kernels.h): one set for both formulations.
-enum Field { kR, kZ, kUr, kUz, kM, kRho, kIrho, kCs, kSrr, kSzz, kSrz, kStt, kIeta, kArea, kRt, kVf };
+enum Field { kR, kZ, kUr, kUz, kM, kRho, kIrho, kCs, kSrr, kSzz, kSrz, kStt, kIeta, kArea, kRt };
 
 // Fills the records (the stresses as σ/ρ^rho_power, compression-positive; `extra(q, i)` adds a
 // formulation's own fields) and the inputs both loops share.
@@ -293,12 +293,13 @@ double* fill_inputs(ParticleSet& ps, const NeighborList& nl, const ContinuumPara
   for (int i = 0; i < n; ++i) {
     double* q = P + std::size_t(pairs::kPack) * std::size_t(i);
     q[kR] = ps.x[i][0]; q[kZ] = ps.x[i][1]; q[kUr] = ps.v[i][0]; q[kUz] = ps.v[i][1];
-    q[kM] = ps.m[i]; q[kRho] = ps.rho[i]; q[kCs] = ps.cs[i];
+    q[kM] = ps.m[i]; q[kRho] = ps.rho[i];
+    // the loops read c only in the viscosity's c̄: Balsara's switch enters as c·f (continuum.h)
+    q[kCs] = prm.balsara ? ps.cs[i] * balsara_factor(ps, i, prm.h) : ps.cs[i];
     const double s = rho_power == 2 ? 1.0 / (ps.rho[i] * ps.rho[i]) : 1.0 / ps.rho[i];
     const Sym4& S = ps.S[i];
     q[kSrr] = (ps.p[i] - S.rr) * s; q[kSzz] = (ps.p[i] - S.zz) * s;
     q[kSrz] = -S.rz * s;            q[kStt] = (ps.p[i] - S.tt) * s;
-    q[kVf] = prm.balsara ? balsara_factor(ps, i, prm.h) : 1.0;
     extra(q, i);
   }
   in.n = n;
@@ -307,7 +308,6 @@ double* fill_inputs(ParticleSet& ps, const NeighborList& nl, const ContinuumPara
   in.r = P + kR; in.z = P + kZ; in.ur = P + kUr; in.uz = P + kUz; in.m = P + kM;
   in.rho = P + kRho; in.cs = P + kCs;
   in.srr = P + kSrr; in.szz = P + kSzz; in.srz = P + kSrz; in.stt = P + kStt;
-  in.vf = P + kVf;
   in.h = prm.h; in.alpha = prm.alpha; in.beta = prm.beta;
   in.energy = prm.energy;
   in.correct = prm.correct_gradient;

@@ -50,9 +50,10 @@ struct ContinuumParams {
   // axial equation is untouched), and its power is returned to e, so energy stays exact.
   bool axis_correction = false;
   // Viscosity shear correction (viscosity.shear_correction "balsara"; Balsara 1995, J. Comput.
-  // Phys. 121, 357): the linear term of Π_ij, −α c̄ μ/ρ̄, is multiplied by (f_i + f_j)/2 with
+  // Phys. 121, 357): the linear term of Π_ij, −α c̄ μ/ρ̄, takes c̄ = (c_i f_i + c_j f_j)/2 with
   // f = |∇·v| / (|∇·v| + |∇×v| + 1e-4 c/h), from each particle's velocity gradient of the last
-  // evaluation (D, spin). f → 1 in compression and shocks, → 0 in shear, rotation and
+  // evaluation (D, spin): the pair loops are the paper's, fed c·f for c (c enters them nowhere
+  // else), so the switch costs nothing when off. f → 1 in compression and shocks, → 0 in shear, rotation and
   // isochoric (plastic) flow, where the linear term acts as a spurious shear viscosity
   // ν ≈ α c h/8 (docs/perforation.md). The quadratic term β μ²/ρ̄ is kept whole: it matters only
   // where pairs close at a fair fraction of the sound speed, and it is what keeps particles from
@@ -70,8 +71,8 @@ inline double balsara_factor(const ParticleSet& ps, int i, double h) {
   const double div = std::abs(D.rr + D.zz + D.tt), curl = 2.0 * std::abs(ps.spin[i]);
   return div / (div + curl + 1e-4 * ps.cs[i] / h);
 }
-// Every particle's factor (1 when the correction is off), in `f`.
-void viscosity_factors(const ParticleSet& ps, const ContinuumParams& prm, std::vector<double>& f);
+// Every particle's sound speed as the viscosity sees it (c, or c·f with the switch), in `c`.
+void viscosity_sound_speeds(const ParticleSet& ps, const ContinuumParams& prm, std::vector<double>& c);
 
 // Evaluates the rates of every particle from the neighbour list (which holds, for the ring
 // kernel, each particle itself). Overwrites dv, drho, de, D, spin, mu_max.

@@ -89,8 +89,8 @@ void area_rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumPar
     loc[i] = {(ps.p[i] - S.rr) * irho, (ps.p[i] - S.zz) * irho, -S.rz * irho, (ps.p[i] - S.tt) * irho,
               ieta, ps.m[i] * ieta, rt};
   }
-  std::vector<double> vf;  // the viscosity's factor per particle (1, or Balsara's)
-  viscosity_factors(ps, prm, vf);
+  std::vector<double> cv;  // the viscosity's sound speed per particle: c, or c·f with Balsara's f
+  viscosity_sound_speeds(ps, prm, cv);
 
   // Π̂_ij of the Monaghan–Gingold viscosity for relative velocity u and separation d.
   auto viscosity = [&](int i, int j, double ur, double uz, double dr, double dz, double d2,
@@ -100,9 +100,9 @@ void area_rates_loop(ParticleSet& ps, const NeighborList& nl, const ContinuumPar
     if (vd >= 0.0) return 0.0;
     const double mu = h * vd / (d2 + eps_h2);
     mumax = std::max(mumax, -mu);
-    const double cbar = 0.5 * (ps.cs[i] + ps.cs[j]);
+    const double cbar = 0.5 * (cv[i] + cv[j]);
     const double rhobar = 0.5 * (ps.rho[i] + ps.rho[j]);
-    return (-0.5 * (vf[i] + vf[j]) * alpha * cbar * mu + beta * mu * mu) / rhobar / (M_PI * (loc[i].rt + loc[j].rt));
+    return (-alpha * cbar * mu + beta * mu * mu) / rhobar / (M_PI * (loc[i].rt + loc[j].rt));
   };
 
 #pragma omp parallel for schedule(dynamic, 256)

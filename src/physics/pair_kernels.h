@@ -45,7 +45,6 @@ struct PairIn {
   const int* index = nullptr;
   const double *r, *z, *ur, *uz, *m, *rho, *cs;
   const double *srr, *szz, *srz, *stt;
-  const double* vf;  // the viscosity's factor per particle: Π_ij's linear term × (f_i + f_j)/2 (1 = the paper's)
   double h, alpha, beta;
   bool energy, correct;
   double* scratch;     // per thread: scratch_doubles(longest row) doubles

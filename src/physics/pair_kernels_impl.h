@@ -245,7 +245,7 @@ struct RingSums {
 struct RingConst {
   double h, alpha, beta, eps_h2, ih2, wnorm;
   const double* tab;
-  const double *UR, *UZ, *M, *RHO, *IRHO, *CS, *SRR, *SZZ, *SRZ, *STT, *VF;
+  const double *UR, *UZ, *M, *RHO, *IRHO, *CS, *SRR, *SZZ, *SRZ, *STT;
 };
 
 template <bool Far, bool Direct, bool Viscous, bool Correct, bool AxisFix>
@@ -255,8 +255,7 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, const Dir
   const double uri = C.UR[pairs::kPack * i], uzi = C.UZ[pairs::kPack * i], rhoi = C.RHO[pairs::kPack * i], ci = C.CS[pairs::kPack * i];
   const double si_rr = C.SRR[pairs::kPack * i], si_zz = C.SZZ[pairs::kPack * i], si_rz = C.SRZ[pairs::kPack * i];
   const double *UR = C.UR, *UZ = C.UZ, *M = C.M, *RHO = C.RHO, *IRHO = C.IRHO, *CS = C.CS, *SRR = C.SRR,
-               *SZZ = C.SZZ, *SRZ = C.SRZ, *STT = C.STT, *VF = C.VF;
-  const double fi = C.VF[pairs::kPack * i];
+               *SZZ = C.SZZ, *SRZ = C.SRZ, *STT = C.STT;
   constexpr int W = pairs::kPad;
   alignas(64) double ar[W]{}, az[W]{}, evis[W]{}, mumax[W]{};
   alignas(64) double Lrr[W]{}, Lrz[W]{}, Lzr[W]{}, Lzz[W]{}, Ltt[W]{};
@@ -289,7 +288,7 @@ void ring_row(const RingConst& C, int i, double ri, const Scratch& sc, const Dir
       const double cbar = 0.5 * (ci + CS[jj]);
       const double rhobar = 0.5 * (rhoi + RHO[jj]);
       const bool approach = vd < 0.0;
-      const double pi_any = (-0.5 * (fi + VF[jj]) * alpha * cbar * mu + beta * mu * mu) / rhobar;  // unconditional: a select
+      const double pi_any = (-alpha * cbar * mu + beta * mu * mu) / rhobar;  // unconditional: a select
       pi_ij = approach ? pi_any : 0.0;
       mumax[l] = max_of(mumax[l], approach ? -mu * wt : 0.0);  // padding: wt = 0
     }
@@ -338,7 +337,7 @@ void ring_loop(const pairs::RingIn& in, const pairs::RatesOut& out) {
   const double rc = in.cutoff * h, rc2 = rc * rc;
   const double axis_reach = in.cutoff * h;
   const RingConst C{h, in.alpha, in.beta, 0.01 * h * h, 1.0 / (h * h), 1.0 / (M_PI * std::sqrt(M_PI) * h * h * h),
-                    in.bessel, in.ur, in.uz, in.m, in.rho, in.irho, in.cs, in.srr, in.szz, in.srz, in.stt, in.vf};
+                    in.bessel, in.ur, in.uz, in.m, in.rho, in.irho, in.cs, in.srr, in.szz, in.srz, in.stt};
   const double *R = in.r, *Z = in.z;
 #pragma omp parallel
   {
@@ -411,7 +410,7 @@ inline double grad_factor(double d2, double ih, double gnorm) {
 
 struct AreaConst {
   double h, ih, gnorm, alpha, beta, eps_h2;
-  const double *R, *Z, *UR, *UZ, *M, *RHO, *CS, *SRR, *SZZ, *SRZ, *STT, *IETA, *AREA, *RT, *VF;
+  const double *R, *Z, *UR, *UZ, *M, *RHO, *CS, *SRR, *SZZ, *SRZ, *STT, *IETA, *AREA, *RT;
 };
 
 struct AreaSums {
@@ -430,8 +429,7 @@ void area_row(const AreaConst& C, int i, const Scratch& sc, const DirectRow& D, 
   const double uri = C.UR[pairs::kPack * i], uzi = C.UZ[pairs::kPack * i], rhoi = C.RHO[pairs::kPack * i], ci = C.CS[pairs::kPack * i], rti = C.RT[pairs::kPack * i];
   const double li_rr = C.SRR[pairs::kPack * i], li_zz = C.SZZ[pairs::kPack * i], li_rz = C.SRZ[pairs::kPack * i], li_ieta = C.IETA[pairs::kPack * i];
   const double *UR = C.UR, *UZ = C.UZ, *M = C.M, *RHO = C.RHO, *CS = C.CS, *SRR = C.SRR, *SZZ = C.SZZ,
-               *SRZ = C.SRZ, *IETA = C.IETA, *AREA = C.AREA, *RT = C.RT, *VF = C.VF;
-  const double fi = C.VF[pairs::kPack * i];
+               *SRZ = C.SRZ, *IETA = C.IETA, *AREA = C.AREA, *RT = C.RT;
   alignas(64) double ar[W]{}, az[W]{}, evis[W]{}, mumax[W]{};
   alignas(64) double Lrr[W]{}, Lrz[W]{}, Lzr[W]{}, Lzz[W]{};
   alignas(64) double Mrr[W]{}, Mrz[W]{}, Mzz[W]{}, G[W]{}, Sr[W]{};
@@ -456,8 +454,7 @@ void area_row(const AreaConst& C, int i, const Scratch& sc, const DirectRow& D, 
         const double mu = h * vd / (d2 + eps_h2);
         const double cbar = 0.5 * (ci + CS[jj]);
         const double rhobar = 0.5 * (rhoi + RHO[jj]);
-        const double pi_any =
-            (-0.5 * (fi + VF[jj]) * alpha * cbar * mu + beta * mu * mu) / rhobar / (M_PI * (rti + RT[jj]));
+        const double pi_any = (-alpha * cbar * mu + beta * mu * mu) / rhobar / (M_PI * (rti + RT[jj]));
         const bool approach = vd < 0.0;
         pi_ij = approach ? pi_any : 0.0;
         mumax[l] = max_of(mumax[l], approach ? -mu * wt : 0.0);  // padding: wt = 0
@@ -509,7 +506,7 @@ void area_loop(const pairs::AreaIn& in, const pairs::RatesOut& out) {
   const double h = in.h, rc2 = 4.0 * h * h;
   const double gnorm = Wendland ? 7.0 / (4.0 * M_PI * h * h * h * h) : 10.0 / (7.0 * M_PI * h * h * h * h);
   const AreaConst C{h, 1.0 / h, gnorm, in.alpha, in.beta, 0.01 * h * h, in.r, in.z, in.ur, in.uz, in.m, in.rho,
-                    in.cs, in.srr, in.szz, in.srz, in.stt, in.ieta, in.area, in.rt, in.vf};
+                    in.cs, in.srr, in.szz, in.srz, in.stt, in.ieta, in.area, in.rt};
 #pragma omp parallel
   {
     const Scratch sc = thread_scratch(in.scratch, in.scratch_stride);
