@@ -197,7 +197,7 @@ void viscosity_sound_speeds(const ParticleSet& ps, const ContinuumParams& prm, s
   const int n = int(ps.size());
   c.resize(n);
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) c[i] = prm.balsara ? ps.cs[i] * balsara_factor(ps, i, prm.h) : ps.cs[i];
+  for (int i = 0; i < n; ++i) c[i] = viscosity_sound_speed(ps, prm, i);
 }
 
 bool area_weighted(const ContinuumParams& prm) {
@@ -294,8 +294,7 @@ double* fill_inputs(ParticleSet& ps, const NeighborList& nl, const ContinuumPara
     double* q = P + std::size_t(pairs::kPack) * std::size_t(i);
     q[kR] = ps.x[i][0]; q[kZ] = ps.x[i][1]; q[kUr] = ps.v[i][0]; q[kUz] = ps.v[i][1];
     q[kM] = ps.m[i]; q[kRho] = ps.rho[i];
-    // the loops read c only in the viscosity's c̄: Balsara's switch enters as c·f (continuum.h)
-    q[kCs] = prm.balsara ? ps.cs[i] * balsara_factor(ps, i, prm.h) : ps.cs[i];
+    q[kCs] = viscosity_sound_speed(ps, prm, i);  // the loops read c only in the viscosity's c̄
     const double s = rho_power == 2 ? 1.0 / (ps.rho[i] * ps.rho[i]) : 1.0 / ps.rho[i];
     const Sym4& S = ps.S[i];
     q[kSrr] = (ps.p[i] - S.rr) * s; q[kSzz] = (ps.p[i] - S.zz) * s;

@@ -51,27 +51,28 @@ struct ContinuumParams {
   bool axis_correction = false;
   // Viscosity shear correction (viscosity.shear_correction "balsara"; Balsara 1995, J. Comput.
   // Phys. 121, 357): the linear term of Π_ij, −α c̄ μ/ρ̄, takes c̄ = (c_i f_i + c_j f_j)/2 with
-  // f = |∇·v| / (|∇·v| + |∇×v| + 1e-4 c/h), from each particle's velocity gradient of the last
-  // evaluation (D, spin): the pair loops are the paper's, fed c·f for c (c enters them nowhere
-  // else), so the switch costs nothing when off. f → 1 in compression and shocks, → 0 in shear, rotation and
+  // f = |∇·v| / (|∇·v| + |∇×v| + 1e-4 c/h) from each particle's velocity gradient of the last
+  // evaluation (D, spin). The pair loops read c nowhere else, so they are fed c·f for c and the
+  // switch costs nothing when off. f → 1 in compression and shocks, → 0 in shear, rotation and
   // isochoric (plastic) flow, where the linear term acts as a spurious shear viscosity
-  // ν ≈ α c h/8 (docs/perforation.md). The quadratic term β μ²/ρ̄ is kept whole: it matters only
-  // where pairs close at a fair fraction of the sound speed, and it is what keeps particles from
-  // interpenetrating there (debris crushed at a projectile's corner). The linear term also damps
-  // the particles' noise in plastic flow: without it a bent plate's particles paired up into
-  // voids (docs/perforation.md, "Balsara's switch"), so no scene uses it yet. false = the
-  // paper's (f = 1).
+  // ν ≈ α c h/8 (docs/perforation.md). The quadratic term β μ²/ρ̄ is kept whole: it acts where
+  // pairs close at a fair fraction of c and keeps particles from interpenetrating there. The
+  // linear term also damps the particles' noise in plastic flow: without it a bent plate's
+  // particles paired up into voids (docs/perforation.md, "Balsara's switch"), so no scene uses
+  // it yet. false = the paper's (f = 1).
   bool balsara = false;
 };
 
-// Balsara's factor of particle i from its last velocity gradient (see ContinuumParams::balsara):
-// ∇·v = tr D (with the hoop rate), |∇×v| = 2|Ω_rz|.
-inline double balsara_factor(const ParticleSet& ps, int i, double h) {
+// Particle i's sound speed as the viscosity sees it: c, or c·f with Balsara's factor f from its
+// last velocity gradient (see ContinuumParams::balsara): ∇·v = tr D (with the hoop rate),
+// |∇×v| = 2|Ω_rz|.
+inline double viscosity_sound_speed(const ParticleSet& ps, const ContinuumParams& prm, int i) {
+  if (!prm.balsara) return ps.cs[i];
   const Sym4& D = ps.D[i];
   const double div = std::abs(D.rr + D.zz + D.tt), curl = 2.0 * std::abs(ps.spin[i]);
-  return div / (div + curl + 1e-4 * ps.cs[i] / h);
+  return ps.cs[i] * div / (div + curl + 1e-4 * ps.cs[i] / prm.h);
 }
-// Every particle's sound speed as the viscosity sees it (c, or c·f with the switch), in `c`.
+// Every particle's, in `c` (the scalar reference loops).
 void viscosity_sound_speeds(const ParticleSet& ps, const ContinuumParams& prm, std::vector<double>& c);
 
 // Evaluates the rates of every particle from the neighbour list (which holds, for the ring
