@@ -27,6 +27,7 @@ struct BodyModel {
   bool damage = false;         // Johnson–Cook damage: D ≥ 1 fails a particle
   JohnsonCookDamage jcd;
   double jcd_coupling = 0.0;   // D_c: the flow stress is (1 − D_c·D) times the undamaged one
+  double jcd_nonlocal_radius = 0.0;  // R > 0: D grows by Δε̄p averaged over R (0: the particle's own)
   bool failed_keeps_deviatoric = false;
   bool failed_keeps_tension = false;
 };

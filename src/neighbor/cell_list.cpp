@@ -63,24 +63,6 @@ void CellList::build(const std::vector<Vec2>& x, double radius) {
   for (int i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = i;
 }
 
-template <class Accept>
-void CellList::for_each_candidate(const std::vector<Vec2>& x, int i, double radius2,
-                                  Accept&& acc) const {
-  const int c = cell_of_[i];
-  const int cx = c % ncx_, cy = c / ncx_;
-  const int reach = std::max(1, int(std::ceil((std::sqrt(radius2) + 2.0 * drift_) * inv_cell_ - 1e-12)));
-  const Vec2 xi = x[i];
-  for (int gy = std::max(0, cy - reach); gy <= std::min(ncy_ - 1, cy + reach); ++gy)
-    for (int gx = std::max(0, cx - reach); gx <= std::min(ncx_ - 1, cx + reach); ++gx) {
-      const int cc = gy * ncx_ + gx;
-      for (int k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
-        const int j = sorted_[k];
-        const double d2 = (xi - x[j]).squaredNorm();
-        if (d2 < radius2) acc(j);
-      }
-    }
-}
-
 void CellList::neighbors(const std::vector<Vec2>& x, const std::vector<int>& body,
                          NeighborFilter f, NeighborList& out) const {
   const int n = int(x.size());

@@ -4,6 +4,8 @@
 // the thread count.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/particles.h"
@@ -39,6 +41,12 @@ class CellList {
   void cross_body_neighbors(const std::vector<Vec2>& x, const std::vector<int>& body,
                             const std::vector<unsigned char>& active, double radius,
                             NeighborList& out) const;
+  // Calls acc(j) for every j with |x_i − x_j| < radius, i itself included, in a fixed order (cell
+  // by cell, then particle index). `radius` may exceed the cells' size: the search widens.
+  template <class Accept>
+  void for_each_within(const std::vector<Vec2>& x, int i, double radius, Accept&& acc) const {
+    for_each_candidate(x, i, radius * radius, acc);
+  }
 
  private:
   template <class Accept>
@@ -51,5 +59,23 @@ class CellList {
   std::vector<int> sorted_;      // particle indices ordered by cell
   std::vector<int> cell_of_;
 };
+
+template <class Accept>
+void CellList::for_each_candidate(const std::vector<Vec2>& x, int i, double radius2,
+                                  Accept&& acc) const {
+  const int c = cell_of_[i];
+  const int cx = c % ncx_, cy = c / ncx_;
+  const int reach = std::max(1, int(std::ceil((std::sqrt(radius2) + 2.0 * drift_) * inv_cell_ - 1e-12)));
+  const Vec2 xi = x[i];
+  for (int gy = std::max(0, cy - reach); gy <= std::min(ncy_ - 1, cy + reach); ++gy)
+    for (int gx = std::max(0, cx - reach); gx <= std::min(ncx_ - 1, cx + reach); ++gx) {
+      const int cc = gy * ncx_ + gx;
+      for (int k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
+        const int j = sorted_[k];
+        const double d2 = (xi - x[j]).squaredNorm();
+        if (d2 < radius2) acc(j);
+      }
+    }
+}
 
 }  // namespace csph

@@ -90,6 +90,8 @@ MaterialDesc parse_material(const JsonNode& n, const std::string& name) {
       f.min_failure_strain = fr->number("min_failure_strain", 0.0, Bounds::range(0.0, 100.0));
       f.critical_damage = fr->number("critical_damage", 0.0, Bounds::range(0.0, 0.99));
       if (fr->has("max_triaxiality")) f.max_triaxiality = fr->number("max_triaxiality", std::nullopt, Bounds::range(0.0, 100.0));
+      if (fr->has("nonlocal_radius") && !fr->is_null("nonlocal_radius"))
+        f.nonlocal_radius = fr->number("nonlocal_radius", std::nullopt, Bounds::range(1e-9, 10.0));
       if (f.D5 != 0.0 && !jc)
         fr->fail("D5", "0 unless the material's strength is \"johnson_cook\" (T* needs its temperature, "
                        "room and melting temperatures)", nullptr);

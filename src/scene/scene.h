@@ -50,6 +50,8 @@ struct FractureDesc {
   double min_failure_strain = 0.0;     // floor of ε_f (LS-DYNA's EFMIN)
   std::optional<double> max_triaxiality;  // σ* used in ε_f capped at it (default: none)
   double critical_damage = 0.0;        // D_c: flow stress × (1 − D_c·D) (Børvik 2001's coupling; 0: uncoupled)
+  std::optional<double> nonlocal_radius;  // m: D grows by the plastic strain increment averaged over
+                                          // this radius (physics/nonlocal_average.h); default: local
 };
 
 struct MaterialDesc {

@@ -10,6 +10,7 @@
 #include "core/ordered_sum.h"
 #include "physics/contact.h"
 #include "physics/friction.h"
+#include "physics/nonlocal_average.h"
 #include "scene/build.h"
 
 namespace csph {
@@ -60,6 +61,8 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
                                  f.min_failure_strain};
       bm.jcd_coupling = f.critical_damage;
       if (f.max_triaxiality) bm.jcd.max_triaxiality = *f.max_triaxiality;
+      bm.jcd_nonlocal_radius = f.nonlocal_radius.value_or(0.0);
+      any_nonlocal_ = any_nonlocal_ || bm.jcd_nonlocal_radius > 0.0;
       any_damage = true;
     }
     bm.failed_keeps_deviatoric = m.fracture.failed_keeps_deviatoric;
@@ -103,6 +106,10 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   }
   if (any_fracture) modules_.push_back("fracture_pmin");
   if (any_damage) modules_.push_back("fracture_johnson_cook");
+  if (any_nonlocal_) {
+    modules_.push_back("damage_nonlocal");
+    for (const BodyModel& bm : models_) nonlocal_radius_.push_back(bm.jcd_nonlocal_radius);
+  }
   if (scene_.visc_alpha > 0.0 || scene_.visc_beta > 0.0) modules_.push_back("artificial_viscosity");
   modules_.push_back("energy_equation");
   if (multi && scene_.contact.method == "csph") {
@@ -215,7 +222,9 @@ Simulation::MemoryUse Simulation::memory_use() const {
                      aug_cells_.capacity_bytes() + capacity_bytes(x_at_build_);
   if (contact_) m.contact = contact_->capacity_bytes() + capacity_bytes(contact_force_old_);
   m.integrator = capacity_bytes(vh_) + capacity_bytes(rhoh_) + capacity_bytes(eh_) + capacity_bytes(Sh_) +
-                 capacity_bytes(v_old_);
+                 capacity_bytes(v_old_) + capacity_bytes(dep_) + capacity_bytes(ef_) + capacity_bytes(dep_avg_) +
+                 capacity_bytes(volume_) + capacity_bytes(nonlocal_targets_) + capacity_bytes(intact_) +
+                 nonlocal_cells_.capacity_bytes();
   return m;
 }
 
@@ -461,6 +470,10 @@ const StepLimit& Simulation::advance() {
   const std::vector<Vec2>* fc = tally ? &contact_->force() : nullptr;
   // The tallies in a fixed order (core/ordered_sum.h): acc[0] the plastic work, acc[1] the
   // contact forces' kick term.
+  if (any_nonlocal_) {
+    dep_.assign(n, 0.0);
+    ef_.assign(n, 0.0);
+  }
   const auto [wp, wc] = ordered_sum<2, 512>(n, [&](int i, std::array<double, 2>& acc) {
     double& wp = acc[0];
     double& wc = acc[1];
@@ -487,8 +500,14 @@ const StepLimit& Simulation::advance() {
         if (bm.damage) {
           const double rate = bm.jc_plastic_rate ? dep / dt : equivalent_strain_rate(ps_.D[i]);
           const double ts = bm.johnson_cook ? bm.jc.homologous(ps_.temperature[i]) : 0.0;
-          ps_.damage[i] += dep / bm.jcd.failure_strain(triaxiality(ps_.p[i], ps_.S[i]), rate, ts);
-          if (ps_.damage[i] >= 1.0) ps_.failed[i] = 1;
+          const double ef = bm.jcd.failure_strain(triaxiality(ps_.p[i], ps_.S[i]), rate, ts);
+          if (bm.jcd_nonlocal_radius > 0.0) {  // averaged over the neighbourhood once all have returned
+            dep_[i] = dep;
+            ef_[i] = ef;
+          } else {
+            ps_.damage[i] += dep / ef;
+            if (ps_.damage[i] >= 1.0) ps_.failed[i] = 1;
+          }
         }
         if (bm.jc_plastic_rate) ps_.plastic_rate[i] = dep / dt;
       } else if (bm.jc_plastic_rate) {
@@ -498,6 +517,7 @@ const StepLimit& Simulation::advance() {
   });
   plastic_work_ += wp;
   contact_work_ -= 0.25 * dt * wc;
+  if (any_nonlocal_) apply_nonlocal_damage();
   if (!scene_.walls.empty()) apply_walls();
   update_material(true);
   timers_.update += now() - t0;
@@ -507,6 +527,39 @@ const StepLimit& Simulation::advance() {
   }
   ++step_;
   return limit_;
+}
+
+// Nonlocal damage: each intact particle that flowed this step gains ΔD = Δε̄p_avg / ε_f, its own
+// ε_f and the average of the step's Δε̄p over the intact particles of its body within R (the
+// elastic ones adding 0; physics/nonlocal_average.h). A band narrower than R then needs more
+// strain to fail than the law's ε_f, in proportion to R over its width: the strain to cut a
+// band of 2h grows as h falls, so the displacement across it, and the work, do not fall with h.
+// Only flowing particles gain damage (the average does not spread it into elastic ones), and
+// failed particles are left out of the average (they no longer flow). Every ΔD is formed before
+// any is applied, so the result does not depend on the particles' order or the threads.
+void Simulation::apply_nonlocal_damage() {
+  const int n = int(ps_.size());
+  nonlocal_targets_.clear();
+  for (int i = 0; i < n; ++i)
+    if (dep_[i] > 0.0 && !ps_.failed[i] && models_[ps_.body[i]].jcd_nonlocal_radius > 0.0)
+      nonlocal_targets_.push_back(i);
+  if (nonlocal_targets_.empty()) return;
+  double rmax = 0.0;
+  for (double r : nonlocal_radius_) rmax = std::max(rmax, r);
+  intact_.resize(n);
+  volume_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    intact_[i] = !ps_.failed[i];
+    volume_[i] = ps_.m[i] / ps_.rho[i];
+  }
+  nonlocal_cells_.build(ps_.x, rmax);
+  nonlocal_average(nonlocal_cells_, ps_.x, ps_.body, volume_, intact_, dep_, nonlocal_radius_,
+                   nonlocal_targets_, dep_avg_);
+  for (std::size_t k = 0; k < nonlocal_targets_.size(); ++k) {
+    const int i = nonlocal_targets_[k];
+    ps_.damage[i] += dep_avg_[k] / ef_[i];
+    if (ps_.damage[i] >= 1.0) ps_.failed[i] = 1;
+  }
 }
 
 PowerLawHardening Simulation::hardening_of(const BodyModel& bm, int i) const {

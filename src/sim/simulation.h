@@ -177,6 +177,14 @@ class Simulation {
   std::vector<Vec2> vh_;
   std::vector<double> rhoh_, eh_;
   std::vector<Sym4> Sh_;
+  // Nonlocal damage (fracture.nonlocal_radius): the step's Δε̄p and ε_f of each particle, averaged
+  // and applied after the return (apply_nonlocal_damage), over a cell list of its own radius.
+  bool any_nonlocal_ = false;
+  std::vector<double> dep_, ef_, nonlocal_radius_, dep_avg_, volume_;
+  std::vector<int> nonlocal_targets_;
+  std::vector<unsigned char> intact_;
+  CellList nonlocal_cells_;
+  void apply_nonlocal_damage();
 };
 
 }  // namespace csph

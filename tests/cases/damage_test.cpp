@@ -38,6 +38,7 @@ struct PulledBar {
   double t_first = -1, t_grips = 0, z_first = 0, ep_mid = 0, ep_min = 1e300, ep_max = 0, triax = NAN;
   double ep_between = 0;  // mean ε̄p of the particles between the markers at the first failure
   double ef = 0;
+  double d_mid = NAN;  // mean D of the middle (|z| < 1.5 mm) at the first step past probe_time
   std::vector<std::string> modules, fields;
 };
 
@@ -50,7 +51,8 @@ std::string describe(const PulledBar& b) {
   return o.str();
 }
 
-PulledBar pull_bar(const std::string& gradient_correction) {
+PulledBar pull_bar(const std::string& gradient_correction, double nonlocal_radius = 0.0,
+                   double probe_time = INFINITY) {
   // A round bar 3 mm across and 12 mm long (axisymmetric, ring kernel); its 1 mm ends are grips
   // moving apart at ±v = 25 m/s (boundary condition prescribed_velocity), and the 10 mm between
   // them starts in the plastic stretch v_z = v·z/5 mm, v_r = −ε̇ r/2, so no wave is launched:
@@ -71,6 +73,7 @@ PulledBar pull_bar(const std::string& gradient_correction) {
        {{"type", "prescribed_velocity"}, {"region", {0.0, 1.0, -1.0, -5e-3}}, {"velocity", {0.0, -v}}}});
   json mat = damaging_steel();
   mat["fracture"] = {{"type", "johnson_cook"}, {"D1", 0.04}, {"D2", 0.1}, {"D3", 0.0}};
+  if (nonlocal_radius > 0.0) mat["fracture"]["nonlocal_radius"] = nonlocal_radius;
   // Grip kinematics (INFO only): the mean true strain ln(1 + 2vt/L0) reaches ε_f + σ_y/E at
   // 31.0 µs; the middle of the gauge strains faster than the mean (the grips hold the bar's
   // ends from contracting), so it fails earlier than that.
@@ -101,9 +104,19 @@ PulledBar pull_bar(const std::string& gradient_correction) {
   const double gap0 = ps.x[hi][1] - ps.x[lo][1];
   double strain_at_first = 0, triax_sum = 0;
   long triax_n = 0;
-  while (sim.time() < 1.5 * t_grips && out.t_first < 0) {
+  while (sim.time() < 1.5 * t_grips && (out.t_first < 0 || (probe_time < INFINITY && std::isnan(out.d_mid)))) {
     sim.advance();
     REQUIRE(!sim.check());
+    if (std::isnan(out.d_mid) && sim.time() >= probe_time) {
+      double sum = 0.0;
+      long count = 0;
+      for (std::size_t k = 0; k < ps.size(); ++k)
+        if (std::abs(ps.x[k][1]) < 1.5e-3) {
+          sum += ps.damage[k];
+          ++count;
+        }
+      out.d_mid = sum / double(std::max(count, 1L));
+    }
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (ps.failed[i] && out.t_first < 0) {
         out.t_first = sim.time();
@@ -214,4 +227,26 @@ TEST_CASE("Johnson-Cook damage is built only where a scene asks for it, and comb
   Simulation sim(test::scene(sc));
   CHECK(has(sim, "fracture_johnson_cook"));
   CHECK(has(sim, "fracture_pmin"));
+}
+
+TEST_CASE("Johnson-Cook damage: the nonlocal average leaves a uniformly stretched gauge as the local law has it",
+          "[case][damage]") {
+  // fracture.nonlocal_radius (physics/nonlocal_average.h) averages the plastic strain increment
+  // over R: where the flow is uniform the average is the particle's own, so the middle of the
+  // gauge (|z| < 1.5 mm, strained uniformly, docs/perforation.md) gathers the same damage as with
+  // the local law. R = 0.9 mm = 3h, within the bar's 1.5 mm radius; compared at 20 µs, 0.8 of
+  // the local run's first failure. Where the strain is not uniform — the gauge's ends, where the
+  // grips' constraint concentrates it and the local bar first fails — the average lowers the
+  // peak, so the nonlocal bar fails later (measured 25.6 µs against 24.5 µs). Tolerance 0.5 %
+  // on the middle's D (measured 0.05 %: 0.78198 against 0.78241): the average near the bar's
+  // surface takes in a neighbourhood cut by it, where the SPH strain is not quite uniform.
+  const PulledBar local = pull_bar("normalized", 0.0, 20e-6);
+  const PulledBar nonlocal = pull_bar("normalized", 0.9e-3, 20e-6);
+  INFO("local: " << describe(local) << "; D of the middle at 20 us " << local.d_mid);
+  INFO("nonlocal: " << describe(nonlocal) << "; D of the middle at 20 us " << nonlocal.d_mid);
+  CHECK(std::find(nonlocal.modules.begin(), nonlocal.modules.end(), "damage_nonlocal") != nonlocal.modules.end());
+  CHECK(std::find(local.modules.begin(), local.modules.end(), "damage_nonlocal") == local.modules.end());
+  REQUIRE(local.d_mid > 0.3);  // the comparison is made well into the damage's growth
+  CHECK(nonlocal.d_mid == Approx(local.d_mid).epsilon(0.005));
+  CHECK(nonlocal.t_first > local.t_first);
 }
