@@ -548,11 +548,14 @@ void Simulation::apply_nonlocal_damage() {
   for (double r : nonlocal_radius_) rmax = std::max(rmax, r);
   intact_.resize(n);
   volume_.resize(n);
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     intact_[i] = !ps_.failed[i];
     volume_[i] = ps_.m[i] / ps_.rho[i];
   }
-  nonlocal_cells_.build(ps_.x, rmax);
+  // Cells of R/2: the search visits 5 × 5 cells, 25 (R/2)² = 6.25 R², against 9 R² with cells
+  // of R, for the disc's π R².
+  nonlocal_cells_.build(ps_.x, 0.5 * rmax);
   nonlocal_average(nonlocal_cells_, ps_.x, ps_.body, volume_, intact_, dep_, nonlocal_radius_,
                    nonlocal_targets_, dep_avg_);
   for (std::size_t k = 0; k < nonlocal_targets_.size(); ++k) {
