@@ -47,6 +47,20 @@ class CellList {
   void for_each_within(const std::vector<Vec2>& x, int i, double radius, Accept&& acc) const {
     for_each_candidate(x, i, radius * radius, acc);
   }
+  // The points in cell order (row by row of cells, then particle index), and for point i the
+  // ranges [k0, k1) of that order covering the cells within `radius` of its own, one range per
+  // row of cells: for loops that keep a copy of their fields in cell order and read it
+  // sequentially. The ranges are visited in the order for_each_within visits the points.
+  const std::vector<int>& order() const { return sorted_; }
+  template <class Range>
+  void for_each_row_near(int i, double radius, Range&& f) const {
+    const int c = cell_of_[i];
+    const int cx = c % ncx_, cy = c / ncx_;
+    const int reach = std::max(1, int(std::ceil((radius + 2.0 * drift_) * inv_cell_ - 1e-12)));
+    const int gx0 = std::max(0, cx - reach), gx1 = std::min(ncx_ - 1, cx + reach);
+    for (int gy = std::max(0, cy - reach); gy <= std::min(ncy_ - 1, cy + reach); ++gy)
+      f(cell_start_[gy * ncx_ + gx0], cell_start_[gy * ncx_ + gx1 + 1]);
+  }
 
  private:
   template <class Accept>
