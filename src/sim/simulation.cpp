@@ -468,12 +468,12 @@ const StepLimit& Simulation::advance() {
   t0 = now();
   const bool tally = contact_ != nullptr;
   const std::vector<Vec2>* fc = tally ? &contact_->force() : nullptr;
-  // The tallies in a fixed order (core/ordered_sum.h): acc[0] the plastic work, acc[1] the
-  // contact forces' kick term.
-  if (any_nonlocal_) {
+  if (any_nonlocal_) {  // this step's Δε̄p and ε_f, for apply_nonlocal_damage
     dep_.assign(n, 0.0);
     ef_.assign(n, 0.0);
   }
+  // The tallies in a fixed order (core/ordered_sum.h): acc[0] the plastic work, acc[1] the
+  // contact forces' kick term.
   const auto [wp, wc] = ordered_sum<2, 512>(n, [&](int i, std::array<double, 2>& acc) {
     double& wp = acc[0];
     double& wc = acc[1];
