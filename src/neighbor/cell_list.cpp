@@ -63,6 +63,18 @@ void CellList::build(const std::vector<Vec2>& x, double radius) {
   for (int i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = i;
 }
 
+template <class Accept>
+void CellList::for_each_candidate(const std::vector<Vec2>& x, int i, double radius2,
+                                  Accept&& acc) const {
+  const Vec2 xi = x[i];
+  for_each_row_near(i, std::sqrt(radius2), [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
+      const int j = sorted_[k];
+      if ((xi - x[j]).squaredNorm() < radius2) acc(j);
+    }
+  });
+}
+
 void CellList::neighbors(const std::vector<Vec2>& x, const std::vector<int>& body,
                          NeighborFilter f, NeighborList& out) const {
   const int n = int(x.size());

@@ -41,16 +41,11 @@ class CellList {
   void cross_body_neighbors(const std::vector<Vec2>& x, const std::vector<int>& body,
                             const std::vector<unsigned char>& active, double radius,
                             NeighborList& out) const;
-  // Calls acc(j) for every j with |x_i − x_j| < radius, i itself included, in a fixed order (cell
-  // by cell, then particle index). `radius` may exceed the cells' size: the search widens.
-  template <class Accept>
-  void for_each_within(const std::vector<Vec2>& x, int i, double radius, Accept&& acc) const {
-    for_each_candidate(x, i, radius * radius, acc);
-  }
   // The points in cell order (row by row of cells, then particle index), and for point i the
-  // ranges [k0, k1) of that order covering the cells within `radius` of its own, one range per
-  // row of cells: for loops that keep a copy of their fields in cell order and read it
-  // sequentially. The ranges are visited in the order for_each_within visits the points.
+  // ranges [k0, k1) of that order covering the cells within `radius` (plus twice the drift) of
+  // its own, one range per row of cells: the candidates of every search here, and of loops that
+  // keep a copy of their fields in cell order and read it sequentially. `radius` may exceed the
+  // cells' size: the reach widens.
   const std::vector<int>& order() const { return sorted_; }
   template <class Range>
   void for_each_row_near(int i, double radius, Range&& f) const {
@@ -73,23 +68,5 @@ class CellList {
   std::vector<int> sorted_;      // particle indices ordered by cell
   std::vector<int> cell_of_;
 };
-
-template <class Accept>
-void CellList::for_each_candidate(const std::vector<Vec2>& x, int i, double radius2,
-                                  Accept&& acc) const {
-  const int c = cell_of_[i];
-  const int cx = c % ncx_, cy = c / ncx_;
-  const int reach = std::max(1, int(std::ceil((std::sqrt(radius2) + 2.0 * drift_) * inv_cell_ - 1e-12)));
-  const Vec2 xi = x[i];
-  for (int gy = std::max(0, cy - reach); gy <= std::min(ncy_ - 1, cy + reach); ++gy)
-    for (int gx = std::max(0, cx - reach); gx <= std::min(ncx_ - 1, cx + reach); ++gx) {
-      const int cc = gy * ncx_ + gx;
-      for (int k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
-        const int j = sorted_[k];
-        const double d2 = (xi - x[j]).squaredNorm();
-        if (d2 < radius2) acc(j);
-      }
-    }
-}
 
 }  // namespace csph

@@ -10,13 +10,14 @@ using namespace csph;
 
 namespace {
 
-// A square lattice of nx × ny points of spacing d from (0, 0), one body, unit volumes.
+// A square lattice of nx × ny points of spacing d from (0, 0), one body, volumes d².
 struct Lattice {
   std::vector<Vec2> x;
   std::vector<int> body;
   std::vector<double> volume;
   std::vector<unsigned char> take;
-  Lattice(int nx, int ny, double d) {
+  int nx;
+  Lattice(int nx_, int ny, double d) : nx(nx_) {
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) x.emplace_back(i * d, j * d);
     body.assign(x.size(), 0);
@@ -36,7 +37,7 @@ struct Lattice {
     for (std::size_t i = 0; i < t.size(); ++i) t[i] = int(i);
     return t;
   }
-  int at(int i, int j, int nx) const { return j * nx + i; }
+  int at(int i, int j) const { return j * nx + i; }
 };
 
 // ∫∫ over the strip |x| < b/2 of the bell (1 − r²/R²)², over its integral over the disc, πR²/3.
@@ -76,7 +77,7 @@ TEST_CASE("Nonlocal average: a linear field is its own average inside the body",
   Lattice L(nx, ny, d);
   std::vector<double> a(L.x.size());
   for (std::size_t i = 0; i < a.size(); ++i) a[i] = 2.0 + 3e3 * L.x[i][0] - 1e3 * L.x[i][1];
-  std::vector<int> t = {L.at(20, 20, nx), L.at(6, 30, nx), L.at(34, 6, nx)};  // all ≥ 6 spacings in
+  std::vector<int> t = {L.at(20, 20), L.at(6, 30), L.at(34, 6)};  // all ≥ 6 spacings in
   const auto out = L.average(a, R, t);
   for (std::size_t k = 0; k < t.size(); ++k) CHECK(out[k] == Approx(a[t[k]]).epsilon(1e-12));
 }
@@ -95,12 +96,13 @@ TEST_CASE("Nonlocal average: a band narrower than R is averaged down by the bell
   for (std::size_t i = 0; i < a.size(); ++i)
     if (std::abs(L.x[i][0] - 30 * d) < 1.5 * d) a[i] = 1.0;
   for (double R : {10 * d, 20 * d}) {
-    const auto out = L.average(a, R, {L.at(30, 30, nx)});
+    const auto out = L.average(a, R, {L.at(30, 30)});
     const double exact = bell_strip_fraction(3 * d, R);
     INFO("R = " << R / d << " spacings: " << out[0] << " against " << exact);
     CHECK(out[0] == Approx(exact).epsilon(0.01));
-    // The thin-band limit; its next term, −(5/24)(b/R)², is 1.9 % at R = 10 d.
-    CHECK(exact == Approx(16.0 / (5.0 * M_PI) * 3 * d / R).epsilon(0.025));
+    // The thin-band limit the docs quote, (16/(5π)) b/R, against the code's average: its next
+    // term, −(5/24)(b/R)², is 1.9 % at R = 10 d (measured 1.7 %; 0.4 % at 20 d).
+    CHECK(out[0] == Approx(16.0 / (5.0 * M_PI) * 3 * d / R).epsilon(0.025));
   }
 }
 
@@ -117,10 +119,10 @@ TEST_CASE("Nonlocal average: only the point's own body and the particles it take
       L.body[i] = 1;
       a[i] = 5.0;
     }
-  const int left_out = L.at(10, 5, nx);
+  const int left_out = L.at(10, 5);
   a[left_out] = 100.0;
   L.take[left_out] = 0;
-  const auto out = L.average(a, 6 * d, {L.at(14, 5, nx), L.at(11, 5, nx), L.at(15, 5, nx)});
+  const auto out = L.average(a, 6 * d, {L.at(14, 5), L.at(11, 5), L.at(15, 5)});
   CHECK(out[0] == 1.0);
   CHECK(out[1] == 1.0);
   CHECK(out[2] == Approx(5.0).epsilon(1e-14));
