@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "core/ordered_sum.h"
 #include "kernel/cubic_spline.h"
@@ -59,6 +60,7 @@ double meridian_area(const ParticleSet& ps, int j, bool axi) {
 Contact::Contact(const SceneDesc& scene, const std::vector<BodyModel>& models)
     : geometry_(scene.geometry), h_(scene.h), gauss_cutoff_(scene.kernel_cutoff), opt_(scene.contact) {
   signed_ = opt_.formulation == "signed_gap";
+  potential_ = opt_.formulation == "colour_potential";
   for (const auto& m : models) E_.push_back(m.E);
   body_force_z_.assign(models.size(), 0.0);
 }
@@ -162,7 +164,12 @@ namespace {
 struct HalfPlaneColour {
   static constexpr int kN = 801;
   std::vector<double> c;  // c[k] at u = −2 + 4k/(kN − 1)
-  HalfPlaneColour() : c(kN) {
+  // gaussian_ring: the ring kernel's colour of a half-space, Σ V_j W_c with the ring kernel cut
+  // at a meridian distance of 2h, far from the axis (r ≫ h): there the ring kernel is the 3D
+  // Gaussian spread along the ring, so the sum over the half-space of the rings within 2h is
+  // that of the plane Gaussian e^{−ρ²}/π cut at ρ = 2: L(z) = e^{−z²} erf(√(4 − z²))/√π, and
+  // c(u) = ∫_{−2}^{−u} L dz, not normalised (deep inside, c → 1 − e^{−4}, as the lattice sum).
+  explicit HalfPlaneColour(bool gaussian_ring = false) : c(kN) {
     const CubicSpline2D w{1.0};
     // L(z) = ∫ W(√(x² + z²)) dx, Simpson over x ∈ [−2, 2]; then c(u) = ∫_{−2}^{−u} L(z) dz.
     auto line = [&](double z) {
@@ -176,29 +183,41 @@ struct HalfPlaneColour {
       return sum * (4.0 / m) / 3.0;
     };
     std::vector<double> L(kN);
-    for (int k = 0; k < kN; ++k) L[k] = line(-2.0 + 4.0 * k / (kN - 1));
+    for (int k = 0; k < kN; ++k) {
+      const double z = -2.0 + 4.0 * k / (kN - 1);
+      L[k] = gaussian_ring ? std::exp(-z * z) * std::erf(std::sqrt(std::max(0.0, 4.0 - z * z))) / std::sqrt(M_PI)
+                           : line(z);
+    }
     // c at u_k = ∫ over z from −2 to −u_k = ∫ over z from −2 to u_{kN−1−k}: cumulative trapezoid.
     std::vector<double> cum(kN, 0.0);
     const double dz = 4.0 / (kN - 1);
     for (int k = 1; k < kN; ++k) cum[k] = cum[k - 1] + 0.5 * dz * (L[k - 1] + L[k]);
-    for (int k = 0; k < kN; ++k) c[k] = cum[kN - 1 - k] / cum[kN - 1];
+    for (int k = 0; k < kN; ++k) c[k] = cum[kN - 1 - k] / (gaussian_ring ? 1.0 : cum[kN - 1]);
   }
   // u with c(u) = colour (c is decreasing in u), by bisection on the table.
-  double height(double colour) const {
-    if (colour >= c.front()) return -2.0;
-    if (colour <= c.back()) return 2.0;
+  double height(double colour) const { return height_slope(colour).first; }
+  // u(colour) and du/dc (< 0) of the table's linear interpolation: a continuous, piecewise linear
+  // function of the colour (slope 0 outside the table, where u is clamped to ±2).
+  std::pair<double, double> height_slope(double colour) const {
+    if (colour >= c.front()) return {-2.0, 0.0};
+    if (colour <= c.back()) return {2.0, 0.0};
     int lo = 0, hi = kN - 1;
     while (hi - lo > 1) {
       const int mid = (lo + hi) / 2;
       (c[mid] > colour ? lo : hi) = mid;
     }
     const double t = (c[lo] - colour) / (c[lo] - c[hi]);
-    return -2.0 + 4.0 * (lo + t) / (kN - 1);
+    return {-2.0 + 4.0 * (lo + t) / (kN - 1), -4.0 / ((kN - 1) * (c[lo] - c[hi]))};
   }
 };
 
 const HalfPlaneColour& half_plane_colour() {
   static const HalfPlaneColour table;
+  return table;
+}
+
+const HalfPlaneColour& half_space_ring_colour() {
+  static const HalfPlaneColour table(true);
   return table;
 }
 
@@ -465,6 +484,172 @@ void Contact::signed_gap_forces(const ParticleSet& ps) {
   damping_power_ = power;
 }
 
+void Contact::potential_forces(const ParticleSet& ps) {
+  // contact.formulation "colour_potential" (contact.h): each particle i near another body B has
+  // the energy U_iB = ½ (K/2) δ_i² A_i/d0, δ_i = d_i/2 − s(c_B(x_i)) its surface's depth past B's
+  // surface read from B's colour at x_i, A_i = V_i/d_i its face. The forces are −∂U/∂x of every
+  // particle whose position enters c_B(x_i): central pair forces, so momentum (and, in plane
+  // strain, angular momentum) hold to round-off and the springs can store energy, never make it.
+  // The rate term ½ Z* δ̇_i acts along the same gradient: its power is −½ Z* A_i δ̇_i² ≤ 0.
+  const int m = int(near_.size());
+  const int nb = int(E_.size());
+  const bool axi = geometry_ == Geometry::axisymmetric;
+  const CubicSpline2D w{h_};
+  const double scale = opt_.penalty_scale;
+  const bool approach_only = opt_.damping == "approach_only";
+  const bool p_wave = opt_.stiffness_coefficient == "p_wave";
+  const bool youngs = opt_.stiffness_coefficient == "youngs";
+  // The colour's kernel and volumes: plane strain the 2D cubic spline over areas m/ρ per unit
+  // depth; axisymmetric the ring kernel (cut at 2h) over the rings' volumes m/ρ, so that a
+  // ring's share of a force follows its volume (with meridian areas m/(2πρr) and images, the
+  // light rings next to the axis took the same force as the outer ones and were crushed onto
+  // it: a blunt projectile at 250 m/s, h = 0.6 mm, threw a plate particle up at 1,450 m/s).
+  // Kern: W_ij and −∇_i W_ij, −∇_j W_ij (ring kernel: −g (r_i − r_j q1, z_ij), −g (r_j − r_i q1, −z_ij)).
+  const GaussianRing ring{h_, 2.0};
+  const double reach2 = 4.0 * h_ * h_;
+  struct Kern {
+    double w = 0.0;
+    Vec2 ei{0, 0}, ej{0, 0};
+  };
+  auto kern = [&](int i, int j) {
+    Kern k;
+    const Vec2 d = ps.x[i] - ps.x[j];
+    const double dist2 = d.squaredNorm();
+    if (!(dist2 < reach2)) return k;
+    if (axi) {
+      const double ri = ps.x[i][0], rj = ps.x[j][0];
+      const PairKernel pk = ring.eval(ri, rj, dist2);
+      k.w = pk.w;
+      k.ei = Vec2(pk.g * (ri - rj * pk.q1), pk.g * d[1]);
+      k.ej = Vec2(pk.g * (rj - ri * pk.q1), -pk.g * d[1]);
+    } else {
+      const double dist = std::sqrt(dist2);
+      k.w = w.value(dist);
+      k.ei = w.grad_factor(dist) * d;
+      k.ej = -k.ei;
+    }
+    return k;
+  };
+  auto vol = [&](int j) { return ps.m[j] / ps.rho[j]; };
+  const HalfPlaneColour& table = axi ? half_space_ring_colour() : half_plane_colour();
+  // Past one h of depth (u < −1) the table's u(c) flattens (c → 1, du/dc → −∞ with the noise of a
+  // disordered lattice): δ(c) goes on linearly with the slope at u = −1, still a continuous
+  // function of c, so the forces stay the exact gradient of the energy.
+  constexpr int kCl = (HalfPlaneColour::kN - 1) / 4;  // u = −1
+  const double c_cl = table.c[kCl];
+  const double s_cl = -4.0 / ((HalfPlaneColour::kN - 1) * (table.c[kCl] - table.c[kCl + 1]));
+
+  phi_.assign(std::size_t(ps.size()) * nb, 0.0);
+  kown_.assign(phi_.size(), 0.0);
+  cown_.assign(phi_.size(), 0.0);
+  gabs_.assign(phi_.size(), 0.0);
+  // Pass 1: per particle and other body, the colour c, its gradient and rate, the depth δ and
+  // φ = ∂U/∂c (spring and rate term, never attractive).
+  const auto [pairs, power] = ordered_sum<2, 64, true>(m, [&](int k, std::array<double, 2>& acc) {
+    const int i = near_[k];
+    const Vec2 vi = ps.v[i];
+    const double Vi = ps.m[i] / ps.rho[i];
+    const double zi = ps.rho[i] * ps.cs[i];
+    int q = cand_.offset[i];
+    const int qend = cand_.offset[i + 1];
+    double pmax = 0.0;
+    while (q < qend) {
+      const int b = ps.body[cand_.index[q]];
+      double c = 0.0, cdot = 0.0, gabs = 0.0, zsum = 0.0, ksum = 0.0, dsum = 0.0, wsum = 0.0;
+      Vec2 grad(0, 0);
+      int count = 0;
+      for (; q < qend && ps.body[cand_.index[q]] == b; ++q) {
+        const int j = cand_.index[q];
+        const Kern kj = kern(i, j);
+        if (!(kj.w > 0.0)) continue;
+        const double Aj = vol(j);
+        const double wt = kj.w;
+        const Vec2 gi = -kj.ei;                                    // ∇_i W_ij
+        const double rate = -(kj.ei.dot(vi) + kj.ej.dot(ps.v[j]));  // dW_ij/dt
+        c += wt * Aj;
+        grad += Aj * gi;
+        cdot += Aj * rate;
+        gabs += Aj * gi.norm();
+        if (wt > 0.0) {
+          const double zj = ps.rho[j] * ps.cs[j];
+          zsum += wt * Aj * zj;
+          ksum += wt * Aj * (p_wave ? zj * ps.cs[j] : youngs ? E_[b] : 0.0);
+          dsum += wt * Aj * ps.spacing[j];
+          wsum += wt * Aj;
+          ++count;
+        }
+      }
+      if (!(wsum > 0.0)) continue;
+      double u, du;
+      if (c < c_cl) std::tie(u, du) = table.height_slope(c);
+      else u = -1.0 + s_cl * (c - c_cl), du = s_cl;
+      const double delta = 0.5 * ps.spacing[i] - u * h_;
+      if (!(delta > 0.0)) continue;
+      const double ddc = -h_ * du;  // dδ/dc ≥ 0
+      const double ddot = ddc * cdot;
+      const double zb = zsum / wsum, kb = ksum / wsum;
+      const double zstar = zi * zb / (zi + zb);
+      const double ki = p_wave ? zi * ps.cs[i] : youngs ? E_[ps.body[i]] : 0.0;
+      const double kmod = ki > 0.0 && kb > 0.0 ? 2.0 * ki * kb / (ki + kb) : 0.0;
+      const double d0 = 0.5 * (ps.spacing[i] + dsum / wsum);
+      double damp = 0.5 * zstar * ddot;
+      if (approach_only && damp < 0.0) damp = 0.0;
+      const double sigma = scale * (0.5 * kmod * delta / d0 + damp);
+      if (!(sigma > 0.0)) continue;
+      const double Ai = Vi / ps.spacing[i];
+      const std::size_t slot = std::size_t(i) * nb + b;
+      phi_[slot] = sigma * Ai * ddc;
+      const double g2 = ddc * ddc * grad.squaredNorm();
+      kown_[slot] = scale * 0.5 * kmod / d0 * Ai * g2;
+      cown_[slot] = scale * 0.5 * zstar * Ai * g2;
+      gabs_[slot] = gabs;
+      pmax = std::max(pmax, delta);
+      acc[0] += count;
+      acc[1] += scale * damp * Ai * ddot;
+    }
+    penetration_[i] = pmax;
+  });
+  active_pairs_ = int(pairs);
+  damping_power_ = power;
+
+  // Pass 2: the force on i, Σ_j −φ_i ∂c_i/∂x_i|_j − φ_j ∂c_j/∂x_i, each pair's the same (bit for
+  // bit, opposite) from both sides; the stiffness for the step: i's own and its share of j's.
+  // (cown_ holds each slot's dashpot.)
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int k = 0; k < m; ++k) {
+    const int i = near_[k];
+    Vec2 f(0, 0);
+    double kk = 0.0, cc = 0.0;
+    for (int s = 0; s < nb; ++s) {
+      kk += kown_[std::size_t(i) * nb + s];
+      cc += cown_[std::size_t(i) * nb + s];
+    }
+    const double Ai = vol(i);
+    const int bi = ps.body[i];
+    for (int q = cand_.offset[i]; q < cand_.offset[i + 1]; ++q) {
+      const int j = cand_.index[q];
+      const int bj = ps.body[j];
+      const double phi_i = phi_[std::size_t(i) * nb + bj], phi_j = phi_[std::size_t(j) * nb + bi];
+      if (phi_i == 0.0 && phi_j == 0.0) continue;
+      const Kern kj = kern(i, j);
+      if (!(kj.w > 0.0)) continue;
+      const Vec2 e = kj.ei;  // −∇_i W_ij (W symmetric: also −∇_i of j's sum)
+      const double coef = phi_i * vol(j) + phi_j * Ai;
+      f += coef * e;
+      // i's share of j's stiffness (and i's pull on j's: j's share of i's, added on j's side).
+      const std::size_t sj = std::size_t(j) * nb + bi;
+      if (gabs_[sj] > 0.0) {
+        const double frac = Ai * e.norm() / gabs_[sj];
+        kk += kown_[sj] * frac;
+        cc += cown_[sj] * frac;
+      }
+    }
+    force_[i] = f;
+    stiff_[i] = kk;
+    dashpot_[i] = cc;
+  }
+}
+
 void Contact::compute(ParticleSet& ps, const NeighborList& same_body) {
   const int n = int(ps.size());
   find_boundaries(ps, same_body);
@@ -475,14 +660,15 @@ void Contact::compute(ParticleSet& ps, const NeighborList& same_body) {
   dashpot_.assign(n, 0.0);
   wsum_.assign(n, 0.0);
   measure_overlap(ps);
-  if (signed_) signed_gap_forces(ps);
+  if (potential_) potential_forces(ps);
+  else if (signed_) signed_gap_forces(ps);
   else paper_forces(ps);
 
   std::fill(body_force_z_.begin(), body_force_z_.end(), 0.0);
   stable_dt_ = std::numeric_limits<double>::infinity();
   stable_dt_particle_ = -1;
   for (const int i : near_) {
-    if (!boundary_[i]) continue;
+    if (!potential_ && !boundary_[i]) continue;
     body_force_z_[ps.body[i]] += force_[i][1];
     ps.dv[i] += force_[i] / ps.m[i];
     if (stiff_[i] > 0.0 || dashpot_[i] > 0.0) {

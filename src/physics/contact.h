@@ -30,7 +30,21 @@
 //       exactly σ whatever the kernel or h. Its defaults (scene.cpp) also flag every particle
 //       near another body whose colour sum is short of a full support (threshold 0.99, the
 //       smaller of the dr·dz and m/ρ sums): a shocked face's particles lose the paper's flag.
-//  Both apply F_j = −F_i (momentum to round-off), scaled by `penalty_scale`, never attractive.
+//     "colour_potential": no boundary flags, normals or pair normal enter the force. Each
+//       particle i within reach of another body B has a depth δ_i = d_i/2 − s(c_B(x_i)), its
+//       surface past B's, with c_B = Σ_{j∈B} W_ij V_j B's colour at x_i (V_j = m/ρ; plane strain
+//       the 2D cubic spline, axisymmetric the ring kernel cut at 2h, so that a ring's share of a
+//       force follows its volume) read as a height s above B's surface on a flat face's curve
+//       (past one h of depth δ goes on linearly in c), and an energy U_iB = ½ (K/2) δ_i² A_i/d0
+//       (A_i = V_i/d_i its face; K as the signed gap's, B's modulus its colour-weighted mean).
+//       The force is −∂U/∂x of every particle whose position enters c_B(x_i): pair forces
+//       (φ_i V_j + φ_j V_i)(−∇_i W_ij), φ = ∂U/∂c, equal and opposite (central in plane strain),
+//       so the springs store energy and give it back, and cannot make it as a slide's switching
+//       pair normals do (docs/stability.md, "A pressed slide creates energy"). A flat face
+//       pressed by p carries K p/d0, half from each side's energy. The rate term ½ Z* δ̇_i acts
+//       along the same gradient (power −½ Z* A_i δ̇_i² ≤ 0); the sum is never attractive.
+//       No friction (refused with contact.friction > 0).
+//  All apply F_j = −F_i (momentum to round-off), scaled by `penalty_scale`, never attractive.
 //  With `contact.friction` μ > 0 a tangential force opposes the pair's slip, bounded by μ times
 //  the pair's normal force and below that a dashpot of the pair's normal rate coefficient
 //  (physics/friction.h: coulomb_tangential); its dissipation joins the rate term's (damping_power).
@@ -101,7 +115,8 @@ class Contact {
            csph::capacity_bytes(colour_) + csph::capacity_bytes(normal_) + csph::capacity_bytes(force_) +
            csph::capacity_bytes(penetration_) + csph::capacity_bytes(overlap_) + csph::capacity_bytes(stiff_) +
            csph::capacity_bytes(dashpot_) + csph::capacity_bytes(wsum_) + csph::capacity_bytes(body_force_z_) +
-           csph::capacity_bytes(E_);
+           csph::capacity_bytes(E_) + csph::capacity_bytes(phi_) + csph::capacity_bytes(kown_) +
+           csph::capacity_bytes(cown_) + csph::capacity_bytes(gabs_);
   }
 
  private:
@@ -109,12 +124,14 @@ class Contact {
   void measure_overlap(const ParticleSet& ps);
   void paper_forces(const ParticleSet& ps);
   void signed_gap_forces(const ParticleSet& ps);
+  void potential_forces(const ParticleSet& ps);
 
   Geometry geometry_;
   double h_;
   double gauss_cutoff_;
   ContactDesc opt_;
   bool signed_ = false;
+  bool potential_ = false;
   std::vector<double> E_;    // per body: Young's modulus
 
   NeighborList cand_;        // cross-body candidates (all particles), from set_candidates
@@ -125,6 +142,9 @@ class Contact {
   std::vector<double> penetration_, overlap_;
   std::vector<double> stiff_, dashpot_;  // per particle: Σ k, Σ c of its acting pairs
   std::vector<double> wsum_;             // signed_gap: S_i
+  // colour_potential, per particle and other body (index i·bodies + b): φ = ∂U/∂c, the spring's
+  // and the dashpot's stiffness of the particle's own energy, Σ_j A_j |∇_i W_ij|.
+  std::vector<double> phi_, kown_, cown_, gabs_;
   std::vector<double> body_force_z_;
   int active_pairs_ = 0;
   double damping_power_ = 0.0;

@@ -346,23 +346,27 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
 
   if (auto c = root.child("contact")) {
     sc.contact.method = c->string("method", "csph", {"csph", "rsph", "none"});
-    sc.contact.formulation = c->string("formulation", "signed_gap", {"signed_gap", "paper"});
+    sc.contact.formulation = c->string("formulation", "signed_gap", {"signed_gap", "paper", "colour_potential"});
+    const bool paper = sc.contact.formulation == "paper";
     sc.contact.boundary_search = c->string("boundary_search", "near", {"near", "all"});
     // s_b: the paper's 0.88; the signed gap's 0.99 — near another body every particle whose
     // colour sum is short of a full support acts (docs/stability.md: at 0.88 the face particles
     // of a shocked, disordered face lose the flag and the other body flows in past them).
-    sc.contact.boundary_threshold = c->number("boundary_threshold", sc.contact.formulation == "signed_gap" ? 0.99 : 0.88,
+    sc.contact.boundary_threshold = c->number("boundary_threshold", paper ? 0.88 : 0.99,
                                               Bounds::range(0.1, 0.999));
     sc.contact.critical_angle_deg = c->number("critical_angle_deg", 70.0, Bounds::range(0.0, 180.0));
     sc.contact.stiffness_coefficient =
-        c->string("stiffness_coefficient", sc.contact.formulation == "signed_gap" ? "p_wave" : "youngs",
+        c->string("stiffness_coefficient", paper ? "youngs" : "p_wave",
                   {"youngs", "p_wave", "none"});
     sc.contact.colour_volume =
-        c->string("colour_volume", sc.contact.formulation == "signed_gap" ? "smaller" : "spacing_squared",
+        c->string("colour_volume", paper ? "spacing_squared" : "smaller",
                   {"spacing_squared", "mass_density", "smaller"});
     sc.contact.penalty_scale = c->number("penalty_scale", 1.0, Bounds::range(0.0, 1e3));
     sc.contact.damping = c->string("damping", "paper", {"paper", "approach_only"});
     sc.contact.friction = c->number("friction", 0.0, Bounds::range(0.0, kMaxFriction));
+    if (sc.contact.friction > 0.0 && sc.contact.formulation == "colour_potential")
+      throw SceneError(file + ": contact.friction: expected 0 with contact.formulation \"colour_potential\" "
+                       "(its body-body force has no tangential term yet), got " + std::to_string(sc.contact.friction));
     // A failed particle near another body: "boundary" flagged whatever its colour sum; "colour"
     // as any particle, by its colour sum (docs/perforation.md, "Debris in the contact").
     sc.contact.debris = c->string("debris", "boundary", {"boundary", "colour"});

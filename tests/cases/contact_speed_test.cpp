@@ -178,11 +178,11 @@ namespace {
 // The paper's ball-plate case (configs/ball_plate.json: steel ball, 10 mm, into the 1 mm clamped
 // plate, ring kernel) at `speed`, the signed gap, CFL 0.3, the ball starting 0.44 mm above the
 // plate, to 20 µs (the ball goes 4 to 20 mm: through the contact's first, hardest phase).
-SceneDesc ball_plate(double speed, double h) {
+SceneDesc ball_plate(double speed, double h, const std::string& formulation = "signed_gap") {
   return load_scene(test::config("ball_plate.json"),
                     {"checks=[]", set("resolution.h", h), "time.dt_s=null", "time.cfl=0.3", "time.end_s=2e-5",
                      "bodies.0.velocity=[0, " + json(-speed).dump() + "]", "bodies.0.shape.center=[0, 5.5e-3]",
-                     "contact.formulation=\"signed_gap\"", "output.render.enabled=false",
+                     "contact.formulation=\"" + formulation + "\"", "output.render.enabled=false",
                      "output.history_interval_s=5e-8", "output.frame_interval_s=1"});
 }
 
@@ -245,4 +245,29 @@ TEST_CASE("the paper's formulation is unchanged: its penetration folds over past
     if (std::string(f) == "paper") CHECK(pmax < 0.61 * d0);
     else CHECK(pmax == Approx(1.4 * d0).epsilon(1e-6));
   }
+}
+
+TEST_CASE("colour potential: the paper's rods at ±100, ±300 and ±1000 m/s, and the ball-plate at 500 m/s, hold",
+          "[case][contact]") {
+  // contact.formulation "colour_potential" (contact.h), the signed gap's checks above, h = 0.2 mm,
+  // 3 µs. Measured: ring kernel ±100 m/s 0.081 spacings, energy error 1.4e-4; ±300 m/s 0.207,
+  // 1.5e-4; ±1000 m/s 0.363, 1.7e-4 (the signed gap: 2.0 spacings on the axis at 2.8 µs, the
+  // known gap above); Wendland C2 ±1000 m/s 0.360, 4.3e-3. Ball-plate at 500 m/s, h = 0.4 mm:
+  // 0.082 spacings, energy error 4.9e-5 (the signed gap 0.03, 1.4e-4).
+  const std::vector<std::string> cp{"contact.formulation=\"colour_potential\""};
+  check_holds(run_case(rods(100.0, "gaussian_ring", 3e-6, cp), "potential_rods_100"), "±100 m/s, ring kernel");
+  check_holds(run_case(rods(300.0, "gaussian_ring", 3e-6, cp), "potential_rods_300_ring"), "±300 m/s, ring kernel");
+  check_holds(run_case(rods(1000.0, "gaussian_ring", 3e-6, cp), "potential_rods_1000_ring"), "±1000 m/s, ring kernel");
+  check_holds(run_case(rods(1000.0, "wendland_c2", 3e-6, cp), "potential_rods_1000_w"), "±1000 m/s, Wendland C2");
+  check_holds(run_case(ball_plate(500.0, 4e-4, "colour_potential"), "potential_ball_plate_500"),
+              "ball-plate 500 m/s, h = 0.4 mm", false);
+}
+
+TEST_CASE("colour potential: the rods at ±1000 m/s (Wendland C2), the whole contact", "[long][contact]") {
+  // The signed gap's known gap above (0.77 spacings at 7.3 µs). Measured with the colour potential
+  // at h = 0.2 mm to 20 µs: 0.36 spacings at most (at 0.94 µs, the shock), the contact over at
+  // 7.45 µs, energy error 5.2e-3, no particle escapes.
+  check_holds(run_case(rods(1000.0, "wendland_c2", 2e-5, {"contact.formulation=\"colour_potential\""}),
+                       "potential_rods_1000_w_long"),
+              "±1000 m/s, 20 µs, colour potential");
 }

@@ -181,19 +181,19 @@ TEST_CASE("glancing contact in plane strain conserves momentum and does not stic
   CHECK(sim.contact()->active_pairs() == 0);
 }
 
-TEST_CASE("a pressed frictionless slide: the contact gives the bodies no energy", "[case][contact][!mayfail]") {
-  // Known gap (docs/stability.md, "A pressed slide creates energy"). An elastic slider (8 × 4 mm,
-  // plane strain) is driven along an elastic base at 200 m/s and pressed into it at 1 m/s (its
-  // top rows held at that velocity, the base's bottom rows held still), h = 0.3 mm, for 20 µs
-  // of contact: 4.0 mm of sliding under a normal force of 4.4 MN/m at the end. Frictionless, the
-  // contact can only store energy in its springs and dissipate it in its rate term: the work it
-  // takes from the bodies, contact + damped (tallied exactly, step by step), cannot go below
-  // zero but by the leapfrog's error of a spring, O((ω dt)²) of ½ k p², about 1 J here.
-  // Tolerance: 1e-4 of the normal force times the sliding distance (an effective friction
-  // coefficient of −1e-4), 1.7 J. Measured: −10.0 J (the springs −56.1 J, the rate term +46.1 J):
-  // the contact gives the bodies energy as they slide, like a friction coefficient of −6e-4
-  // (the springs alone −3e-3). In the perforation runs the contact gave the bodies 1–11 % of the
-  // impact's energy (blunt nose) and 7–45 % (hemispherical nose; docs/perforation.md).
+namespace {
+
+struct SlideWork {
+  double t_touch, force, slid, springs, damped;
+};
+
+// An elastic slider (8 × 4 mm, plane strain) driven along an elastic base at 200 m/s and pressed
+// into it at 1 m/s (its top rows held at that velocity, the base's bottom rows held still),
+// h = 0.3 mm, for 20 µs of contact: 4.0 mm of sliding under a normal force of 4.4 MN/m at the
+// end. Frictionless, the contact can only store energy in its springs and dissipate it in its
+// rate term: the work it takes from the bodies, contact + damped (tallied exactly, step by step),
+// cannot go below zero but by the leapfrog's error of a spring, O((ω dt)²) of ½ k p², about 1 J.
+SlideWork pressed_slide(const std::string& formulation) {
   const json slider = {{"type", "box"}, {"min", {-0.012, 1e-5}}, {"max", {-0.004, 0.00401}}};
   const json base = {{"type", "box"}, {"min", {-0.015, -0.004}}, {"max", {0.015, 0.0}}};
   json s = test::body("slider", slider, 200, -1);
@@ -204,6 +204,7 @@ TEST_CASE("a pressed frictionless slide: the contact gives the bodies no energy"
   sc["resolution"] = {{"h", 3e-4}, {"nph", 1.5}};
   sc["time"] = {{"end_s", 3e-5}, {"cfl", 0.3}};
   sc["kernel"] = {{"type", "cubic_spline"}, {"gradient_correction", "normalized"}};
+  sc["contact"]["formulation"] = formulation;
   Simulation sim(test::scene(sc));
   double t_touch = -1;
   while (sim.time() < 3e-5 * (1 - 1e-12)) {
@@ -211,11 +212,38 @@ TEST_CASE("a pressed frictionless slide: the contact gives the bodies no energy"
     if (t_touch < 0 && sim.contact()->active_pairs() > 0) t_touch = sim.time();
   }
   const Energies en = sim.energies();
-  const double force = std::abs(sim.contact()->axial_force_on(1));  // N per metre of depth
-  const double slid = 200.0 * (sim.time() - t_touch);
-  INFO("contact from " << t_touch * 1e6 << " us; normal force " << force << " N/m, slid " << slid * 1e3
-                       << " mm; the contact's work from the bodies " << en.contact + en.damped << " J (springs "
-                       << en.contact << ", rate term " << en.damped << ")");
-  REQUIRE(t_touch > 0);
-  CHECK(en.contact + en.damped > -1e-4 * force * slid);
+  return {t_touch, std::abs(sim.contact()->axial_force_on(1)), 200.0 * (sim.time() - t_touch), en.contact,
+          en.damped};
+}
+
+void check_slide(const SlideWork& r) {
+  INFO("contact from " << r.t_touch * 1e6 << " us; normal force " << r.force << " N/m, slid " << r.slid * 1e3
+                       << " mm; the contact's work from the bodies " << r.springs + r.damped << " J (springs "
+                       << r.springs << ", rate term " << r.damped << ")");
+  REQUIRE(r.t_touch > 0);
+  // Tolerance: 1e-4 of the normal force times the sliding distance (an effective friction
+  // coefficient of −1e-4), 1.7 J.
+  CHECK(r.springs + r.damped > -1e-4 * r.force * r.slid);
+}
+
+}  // namespace
+
+TEST_CASE("a pressed frictionless slide: the contact gives the bodies no energy", "[case][contact][!mayfail]") {
+  // Known gap of the signed gap (docs/stability.md, "A pressed slide creates energy"). Measured:
+  // −10.0 J (the springs −56.1 J, the rate term +46.1 J): the contact gives the bodies energy as
+  // they slide, like a friction coefficient of −6e-4 (the springs alone −3e-3). In the
+  // perforation runs the contact gave the bodies 1–11 % of the impact's energy (blunt nose) and
+  // 7–45 % (hemispherical nose; docs/perforation.md). contact.formulation "colour_potential"
+  // (below) closes it.
+  check_slide(pressed_slide("signed_gap"));
+}
+
+TEST_CASE("colour potential: a pressed frictionless slide gives the bodies no energy", "[case][contact]") {
+  // contact.formulation "colour_potential": the springs' forces are the gradient of an energy of
+  // the positions, so they can store energy and give it back, never make it (contact.h).
+  // Measured: +1.11 J (the springs +1.09 J, stored at the end; the rate term +0.02 J), so the
+  // contact takes energy, as it must. (The faces touch at 15.0 µs, not 10.0 µs: the colour of
+  // the base's lattice at its top row's half spacing reads the faces 5 µm apart; the normal force
+  // at the end is then 3.3 MN/m, 3.0 mm slid.)
+  check_slide(pressed_slide("colour_potential"));
 }

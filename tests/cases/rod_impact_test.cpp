@@ -35,12 +35,13 @@ std::string num(double v) {
 }
 
 SceneDesc rod(const std::string& method, double h, double dt, double cutoff, const char* correction,
-              double end_s) {
-  return load_scene(test::config("rod_impact.json"),
-                    {"contact.method=\"" + method + "\"", "resolution.h=" + num(h),
-                     "time.dt_s=" + num(dt), "kernel.cutoff=" + num(cutoff),
-                     std::string("kernel.gradient_correction=\"") + correction + "\"",
-                     "time.end_s=" + num(end_s)});
+              double end_s, const std::string& formulation = "") {
+  std::vector<std::string> o{"contact.method=\"" + method + "\"", "resolution.h=" + num(h),
+                             "time.dt_s=" + num(dt), "kernel.cutoff=" + num(cutoff),
+                             std::string("kernel.gradient_correction=\"") + correction + "\"",
+                             "time.end_s=" + num(end_s)};
+  if (!formulation.empty()) o.push_back("contact.formulation=\"" + formulation + "\"");
+  return load_scene(test::config("rod_impact.json"), o);
 }
 
 void check_mid_rod(const test::Series& r, const Theory& th) {
@@ -90,12 +91,12 @@ TEST_CASE("rod impact, RSPH, improved kernel (3h, normalized gradient), paper re
   check_conservation(r);
 }
 
-TEST_CASE("rod impact, CSPH: the rods separate with their velocities reversed", "[case][rod][contact]") {
-  // Paper Fig. 8 and 1D theory: after separation each rod's mean velocity is reversed
-  // (∓10 m/s ± 5 %), kinetic energy is recovered (≥ 90 %; theory: all of it), axial momentum
-  // is conserved to round-off (the contact force is applied pairwise, F_j = −F_i).
+namespace {
+// Paper Fig. 8 and 1D theory: after separation each rod's mean velocity is reversed
+// (∓10 m/s ± 5 %), kinetic energy is recovered (≥ 90 %; theory: all of it), axial momentum
+// is conserved to round-off (the contact force is applied pairwise, F_j = −F_i).
+void check_separation(const test::Series& r) {
   const Theory th;
-  const auto r = test::run(rod("csph", 2e-4, 8e-9, 2.0, "none", 1.2e-5));
   const auto& last = r.s.back();
   INFO("mean velocities after separation: " << last.mean_vz[0] << ", " << last.mean_vz[1]);
   CHECK(last.mean_vz[0] == Approx(-th.v).epsilon(0.05));
@@ -105,6 +106,18 @@ TEST_CASE("rod impact, CSPH: the rods separate with their velocities reversed", 
   INFO("kinetic energy recovered: " << 100 * ke << " %");
   CHECK(ke > 0.90);
   check_conservation(r);
+}
+}  // namespace
+
+TEST_CASE("rod impact, CSPH: the rods separate with their velocities reversed", "[case][rod][contact]") {
+  check_separation(test::run(rod("csph", 2e-4, 8e-9, 2.0, "none", 1.2e-5)));
+}
+
+TEST_CASE("rod impact, CSPH, colour potential: the rods separate with their velocities reversed",
+          "[case][rod][contact]") {
+  // contact.formulation "colour_potential" (contact.h). Measured: ∓9.677 m/s, 94.1 % of the
+  // kinetic energy recovered, momentum drift 6e-15, energy drift 1.1e-3.
+  check_separation(test::run(rod("csph", 2e-4, 8e-9, 2.0, "none", 1.2e-5, "colour_potential")));
 }
 
 namespace {
