@@ -271,3 +271,32 @@ TEST_CASE("colour potential: the rods at ±1000 m/s (Wendland C2), the whole con
                        "potential_rods_1000_w_long"),
               "±1000 m/s, 20 µs, colour potential");
 }
+
+TEST_CASE("colour potential: a flat face pressed by δ carries K δ/d0", "[case][contact]") {
+  // Two blocks placed δ = 0.3 d0 into each other (lattice-fitted, at rest, 40 d0 wide), one step:
+  // the face stress is the sum of each side's ½ K δ/d0 (contact.h), K = ρc² of the state
+  // (stiffness_coefficient "p_wave"). Checked on the face's middle (|x| < 10 d0, half its width: 20 d0
+  // per unit depth in plane strain, π(10 d0)² in axisymmetry), where δ is read from the colour
+  // as the overlap measure reads it: within 6 % (+0.02 spacings; the test above). Measured: plane
+  // strain 1.010, axisymmetric 0.951 (its half-space curve is the ring kernel's far from the
+  // axis, and this middle lies within 6h of it); the signed gap 0.9996 in both. The whole face
+  // carries less, 0.949 and 0.813 of K δ/d0 × its area: at the blocks' edges the colour of a
+  // corner reads the faces farther apart (the signed gap's pair depth does not see the corner).
+  const double d0 = 2e-4 / 1.65, delta = 0.3 * d0;
+  for (const char* geo : {"plane_strain", "axisymmetric"}) {
+    json sc = blocks(geo, delta);
+    sc["contact"]["formulation"] = "colour_potential";
+    Simulation sim(test::scene(sc));
+    sim.advance();
+    const ParticleSet& ps = sim.particles();
+    const double K = ps.rho[0] * ps.cs[0] * ps.cs[0];
+    const bool axi = std::string(geo) == "axisymmetric";
+    double inner = 0.0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.body[i] == 1 && std::abs(ps.x[i][0]) < 10 * d0) inner += sim.contact()->force()[i][1];
+    const double expected = K * delta / d0 * (axi ? M_PI * std::pow(10 * d0, 2) : 20 * d0);
+    INFO(geo << ": the face's middle carries " << inner << " N, K δ/d0 × its area " << expected
+             << " N, ratio " << inner / expected << "; the whole face " << sim.contact()->axial_force_on(1) << " N");
+    CHECK(inner == Approx(expected).epsilon(0.06 + 0.02 * d0 / delta));
+  }
+}

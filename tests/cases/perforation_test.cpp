@@ -220,6 +220,25 @@ TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt
               true);
 }
 
+TEST_CASE("perforation: the blunt projectile's limit with the contact that cannot make energy (colour potential)",
+          "[long][perforation]") {
+  // The test above with contact.formulation "colour_potential" (docs/stability.md, "A contact
+  // that cannot make energy"): the signed gap gave the bodies 229 J at 200 m/s (5.8 % of the
+  // impact's energy), this contact +1.5 J. Measured (docs/perforation.md, "The contact that
+  // cannot make energy"; the same six runs, run outside the test with the same settings):
+  // 200 m/s stops (rebounding at 6.3 m/s at 184 µs), 202.95 m/s cuts the plug out and follows it
+  // at 5.85 m/s (ended at 280 µs), 225–350 m/s perforate at 77.6, 125.5, 188.4 and 238.5 m/s.
+  // The fit (a, p free): v_bl = 202.8 m/s (+9.9 %), a = 0.85, p = 1.97; the bracket 200–202.95 m/s:
+  // within both tolerances, but on their line — the limit is where the signed gap put it (202.9–
+  // 202.95 m/s), the outcome at 202.95 m/s falls the other way, so a change of a few hundredths of
+  // a m/s anywhere in the model can flip this test, as the one above. The residual at 300 m/s is
+  // 8.4 % under Recht–Ipson's through the measured limit. About 90 core-minutes.
+  check_curve(study_curve({200.0, 1.1 * kBorvikLimit, 225.0, 250.0, 300.0, 350.0},
+                          {"resolution.h=3e-4", "time.end_s=3e-4", "contact.formulation=\"colour_potential\""},
+                          "perforation_h03_potential"),
+              true);
+}
+
 TEST_CASE("perforation, the paper's plain sums: the ballistic limit of the blunt projectile on 12 mm Weldox 460 E",
           "[long][perforation][!mayfail]") {
   // Known gap: the same checks with the paper's plain kernel sums (kernel.gradient_correction
