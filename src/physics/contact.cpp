@@ -562,22 +562,20 @@ void Contact::potential_forces(const ParticleSet& ps) {
         const int j = cand_.index[q];
         const Kern kj = kern(i, j);
         if (!(kj.w > 0.0)) continue;
-        const double Aj = vol(j);
+        const double Vj = vol(j);
         const double wt = kj.w;
         const Vec2 gi = -kj.ei;                                    // ∇_i W_ij
         const double rate = -(kj.ei.dot(vi) + kj.ej.dot(ps.v[j]));  // dW_ij/dt
-        c += wt * Aj;
-        grad += Aj * gi;
-        cdot += Aj * rate;
-        gabs += Aj * gi.norm();
-        if (wt > 0.0) {
-          const double zj = ps.rho[j] * ps.cs[j];
-          zsum += wt * Aj * zj;
-          ksum += wt * Aj * (p_wave ? zj * ps.cs[j] : youngs ? E_[b] : 0.0);
-          dsum += wt * Aj * ps.spacing[j];
-          wsum += wt * Aj;
-          ++count;
-        }
+        const double zj = ps.rho[j] * ps.cs[j];
+        c += wt * Vj;
+        grad += Vj * gi;
+        cdot += Vj * rate;
+        gabs += Vj * gi.norm();
+        zsum += wt * Vj * zj;
+        ksum += wt * Vj * (p_wave ? zj * ps.cs[j] : youngs ? E_[b] : 0.0);
+        dsum += wt * Vj * ps.spacing[j];
+        wsum += wt * Vj;
+        ++count;
       }
       if (!(wsum > 0.0)) continue;
       double u, du;
@@ -624,7 +622,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
       kk += kown_[std::size_t(i) * nb + s];
       cc += cown_[std::size_t(i) * nb + s];
     }
-    const double Ai = vol(i);
+    const double Vi = vol(i);
     const int bi = ps.body[i];
     for (int q = cand_.offset[i]; q < cand_.offset[i + 1]; ++q) {
       const int j = cand_.index[q];
@@ -634,12 +632,12 @@ void Contact::potential_forces(const ParticleSet& ps) {
       const Kern kj = kern(i, j);
       if (!(kj.w > 0.0)) continue;
       const Vec2 e = kj.ei;  // −∇_i W_ij (W symmetric: also −∇_i of j's sum)
-      const double coef = phi_i * vol(j) + phi_j * Ai;
+      const double coef = phi_i * vol(j) + phi_j * Vi;
       f += coef * e;
       // i's share of j's stiffness (and i's pull on j's: j's share of i's, added on j's side).
       const std::size_t sj = std::size_t(j) * nb + bi;
       if (gabs_[sj] > 0.0) {
-        const double frac = Ai * e.norm() / gabs_[sj];
+        const double frac = Vi * e.norm() / gabs_[sj];
         kk += kown_[sj] * frac;
         cc += cown_[sj] * frac;
       }

@@ -143,7 +143,7 @@ class Contact {
   std::vector<double> stiff_, dashpot_;  // per particle: Σ k, Σ c of its acting pairs
   std::vector<double> wsum_;             // signed_gap: S_i
   // colour_potential, per particle and other body (index i·bodies + b): φ = ∂U/∂c, the spring's
-  // and the dashpot's stiffness of the particle's own energy, Σ_j A_j |∇_i W_ij|.
+  // and the dashpot's stiffness of the particle's own energy, Σ_j V_j |∇_i W_ij|.
   std::vector<double> phi_, kown_, cown_, gabs_;
   std::vector<double> body_force_z_;
   int active_pairs_ = 0;
