@@ -108,7 +108,8 @@ TEST_CASE("perforation: the hemispherical scene is the blunt one but for the nos
 }
 
 TEST_CASE("perforation: debris stays out of a hemispherical nose (contact.debris)", "[case][perforation]") {
-  // The hemispherical nose on the 12 mm plate (configs/perforation_weldox_hemispherical.json) at
+  // contact.debris is the signed gap's (its boundary flags; the scene's colour potential has none),
+  // so both runs set contact.formulation "signed_gap". The hemispherical nose on the 12 mm plate (configs/perforation_weldox_hemispherical.json) at
   // 250 m/s, h = 0.6 mm, to 90 µs. The plate's failed particles are squeezed between the nose
   // and the hole's wall; packed there, a debris particle's colour sum reads a full support, and
   // with the flag by colour sum alone (contact.debris "colour", the behaviour before) it dropped
@@ -121,7 +122,8 @@ TEST_CASE("perforation: debris stays out of a hemispherical nose (contact.debris
   // failed (docs/stability.md).
   auto deepest = [](const std::string& debris, const std::string& dir) {
     Simulation sim(load_scene(test::config("perforation_weldox_hemispherical.json"),
-                              {"bodies.0.velocity=[0,-250]", "time.end_s=9e-5", "contact.debris=\"" + debris + "\""}));
+                              {"bodies.0.velocity=[0,-250]", "time.end_s=9e-5", "contact.formulation=\"signed_gap\"",
+                               "contact.debris=\"" + debris + "\""}));
     const RunResult r = test::run_driver(sim, dir);
     std::ifstream in(std::string(CSPH_BINARY_DIR) + "/" + dir + "/summary.json");
     const json s = json::parse(in);
@@ -199,43 +201,42 @@ void check_curve(const Curve& c, bool bracket = false) {
 }  // namespace
 
 TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt projectile on 12 mm Weldox 460 E",
-          "[long][perforation][!mayfail]") {
-  // The scene (normalized velocity gradient) at h = 0.3 mm (60 particles across the plate,
-  // 35,000 in all), six speeds to 300 µs (each perforating run ends 10 µs after its plug is
-  // out), two runs at once. The limit two ways, each within 10 %: the Recht–Ipson fit (a, p free)
-  // and the bracket, as Børvik et al. defined theirs (between the highest shot that stopped and
-  // the lowest that perforated): 200 m/s must stop and 1.1 × 184.5 = 202.95 m/s perforate.
-  // Known gap, measured (docs/perforation.md, "The limit bracketed"): the limit is the 10 % line
-  // itself. 200 m/s stops (rebound 14.7 m/s); 202.9 m/s (a study apart) cuts the plug free and
-  // pushes it out, the projectile at 9.8 m/s at 300 µs; this test's 202.95 m/s leaves the plug
-  // hanging on a ligament and the projectile rebounds at 3.2 m/s. The outcome flips within
-  // 0.05 m/s there, as the tests' own did (184.3 m/s perforated, 184.8 m/s did not). 210, 225,
-  // 250, 300 and 350 m/s perforate (40.2 m/s, run apart; 87.8, 129.9, 186.1 and 241.8 m/s). This
-  // test's run: the fit 202.95 m/s (+10.0 %, the bracket's lower end: it passes by round-off),
-  // the bracket 202.95–225 m/s (fails). The limit falls with finer particles
-  // (a local damage law; 189.5 m/s at h = 0.2 mm), so this is the figure at this resolution, not a
-  // converged one. 90 core-minutes (measured, its runs sharing the cores with others).
+          "[long][perforation]") {
+  // The scene (normalized velocity gradient, the colour-potential contact) at h = 0.3 mm (60
+  // particles across the plate, 35,000 in all), six speeds to 300 µs (each perforating run ends
+  // 10 µs after its plug is out), two runs at once. The limit two ways, each within 10 %: the
+  // Recht–Ipson fit (a, p free) and the bracket, as Børvik et al. defined theirs (between the
+  // highest shot that stopped and the lowest that perforated): 200 m/s must stop and 1.1 × 184.5 =
+  // 202.95 m/s perforate. Measured (docs/perforation.md, "The contact that cannot make energy"):
+  // 200 m/s stops (rebounding at 6.3 m/s), 202.95 m/s cuts the plug out and follows it at 5.85
+  // m/s, 225–350 m/s perforate at 77.6, 125.5, 188.4 and 238.5 m/s. The fit: v_bl = 202.8 m/s
+  // (+9.9 %), a = 0.85, p = 1.97; the bracket 200–202.95 m/s: within both tolerances, but on their
+  // line. The outcome at 202.95 m/s flips with a few hundredths of a m/s (with the signed gap it
+  // fell the other way, test below), as the tests' own did near their limit (184.3 m/s
+  // perforated, 184.8 m/s did not), so a small change anywhere in the model can flip this test.
+  // The limit falls with finer particles (a local damage law; 189.5 m/s at h = 0.2 mm with the
+  // signed gap), so this is the figure at this resolution, not a converged one. The residual at
+  // 300 m/s is 8.4 % under Recht–Ipson's through the measured limit. About 90 core-minutes.
   check_curve(study_curve({200.0, 1.1 * kBorvikLimit, 225.0, 250.0, 300.0, 350.0},
                           {"resolution.h=3e-4", "time.end_s=3e-4"}, "perforation_h03"),
               true);
 }
 
-TEST_CASE("perforation: the blunt projectile's limit with the contact that cannot make energy (colour potential)",
-          "[long][perforation]") {
-  // The test above with contact.formulation "colour_potential" (docs/stability.md, "A contact
-  // that cannot make energy"): the signed gap gave the bodies 229 J at 200 m/s (5.8 % of the
-  // impact's energy), this contact +1.5 J. Measured (docs/perforation.md, "The contact that
-  // cannot make energy"; the same six runs, run outside the test with the same settings):
-  // 200 m/s stops (rebounding at 6.3 m/s at 184 µs), 202.95 m/s cuts the plug out and follows it
-  // at 5.85 m/s (ended at 280 µs), 225–350 m/s perforate at 77.6, 125.5, 188.4 and 238.5 m/s.
-  // The fit (a, p free): v_bl = 202.8 m/s (+9.9 %), a = 0.85, p = 1.97; the bracket 200–202.95 m/s:
-  // within both tolerances, but on their line — the limit is where the signed gap put it (202.9–
-  // 202.95 m/s), the outcome at 202.95 m/s falls the other way, so a change of a few hundredths of
-  // a m/s anywhere in the model can flip this test, as the one above. The residual at 300 m/s is
-  // 8.4 % under Recht–Ipson's through the measured limit. About 90 core-minutes.
+TEST_CASE("perforation, the signed gap: the ballistic limit and a residual velocity of the blunt projectile",
+          "[long][perforation][!mayfail]") {
+  // The test above with contact.formulation "signed_gap", the scene's contact until the colour
+  // potential: it gave the bodies 229 J at 200 m/s (5.8 % of the impact's energy), the colour
+  // potential +1.5 J (docs/stability.md, "A contact that cannot make energy"). Known gap,
+  // measured (docs/perforation.md, "The limit bracketed"): the limit is the 10 % line itself.
+  // 200 m/s stops (rebound 14.7 m/s); 202.9 m/s (a study apart) cuts the plug free and pushes it
+  // out, the projectile at 9.8 m/s at 300 µs; this test's 202.95 m/s leaves the plug hanging on a
+  // ligament and the projectile rebounds at 3.2 m/s. 210, 225, 250, 300 and 350 m/s perforate
+  // (40.2 m/s, run apart; 87.8, 129.9, 186.1 and 241.8 m/s). This test's run: the fit 202.95 m/s
+  // (+10.0 %, the bracket's lower end: it passes by round-off), the bracket 202.95–225 m/s
+  // (fails). 90 core-minutes (measured, its runs sharing the cores with others).
   check_curve(study_curve({200.0, 1.1 * kBorvikLimit, 225.0, 250.0, 300.0, 350.0},
-                          {"resolution.h=3e-4", "time.end_s=3e-4", "contact.formulation=\"colour_potential\""},
-                          "perforation_h03_potential"),
+                          {"resolution.h=3e-4", "time.end_s=3e-4", "contact.formulation=\"signed_gap\""},
+                          "perforation_h03_signed_gap"),
               true);
 }
 
@@ -246,8 +247,10 @@ TEST_CASE("perforation, the paper's plain sums: the ballistic limit of the blunt
   // plate's faces and the plastic strain lags the deformation (15 % in the tensile bar,
   // tests/cases/damage_test.cpp), so damage lags too. Measured: v_bl = 240.0 m/s (+30 %), 153.9
   // m/s at 300 m/s (−25 %); at h = 0.4 mm 219–222 m/s, at h = 0.3 mm 216–219 m/s: refinement
-  // alone levels off near 215 m/s (+17 %). The normalized gradient (test above) is the remedy.
-  check_curve(study_curve({200.0, 225.0, 250.0, 300.0, 350.0, 400.0}, {"kernel.gradient_correction=\"none\""},
+  // alone levels off near 215 m/s (+17 %). The normalized gradient (tests above) is the remedy.
+  // The contact is the signed gap, with which these figures were measured.
+  check_curve(study_curve({200.0, 225.0, 250.0, 300.0, 350.0, 400.0},
+                          {"kernel.gradient_correction=\"none\"", "contact.formulation=\"signed_gap\""},
                           "perforation_plain_h06"));
 }
 
@@ -258,13 +261,15 @@ TEST_CASE("perforation: the ballistic limit of the hemispherical nose on 12 mm W
   // (configs/perforation_weldox_hemispherical.json), at the blunt [long] test's h = 0.3 mm, four
   // speeds to 200 µs, two runs at once (about 70 core-minutes). The same tolerance as the blunt
   // limit's, 10 % (above): a check of the blunt scene's choices on a failure mode (bulging,
-  // thinning, a torn-out cap) they were not chosen on. Measured (docs/perforation.md,
-  // "Hemispherical nose"): 250 m/s stops (rebound 5.8 m/s), 275, 300, 325 m/s perforate at 73.3,
-  // 142.1, 185.2 m/s. Three perforating points hold three parameters exactly (a, p free: 268.1
-  // m/s, p = 2.42, held by nothing), so p is Recht and Ipson's 2: v_bl = 264.7 m/s (−9.4 %, a =
-  // 0.99), 0.7 % inside the tolerance. A fourth speed does not run: at 350 m/s the run goes
-  // unstable at 11 µs (a plate particle on the axis under the nose's tip crushed past the
-  // Hugoniot's limit). At h = 0.6 mm (five speeds, a and p free): 274.0 m/s.
+  // thinning, a torn-out cap) they were not chosen on. Measured with the scene's colour-potential
+  // contact (docs/perforation.md, "The contact that cannot make energy"): 250 m/s stops (rebound
+  // 10.4 m/s), 275, 300, 325 m/s perforate at 65.5, 133.1, 178.1 m/s. Three perforating points
+  // hold three parameters exactly, so p is Recht and Ipson's 2: v_bl = 266.3 m/s (−8.8 %, a =
+  // 0.96), 1.2 % inside the tolerance. With the signed gap (docs/perforation.md, "Hemispherical
+  // nose"): 73.3, 142.1, 185.2 m/s, v_bl = 264.7 m/s (−9.4 %). A fourth speed does not run with the
+  // signed gap: at 350 m/s the run goes unstable at 11 µs (a plate particle on the axis under the
+  // nose's tip crushed past the Hugoniot's limit); not tried with the colour potential. At h = 0.6
+  // mm with the signed gap (five speeds, a and p free): 274.0 m/s.
   const Curve c = study_curve({250.0, 275.0, 300.0, 325.0}, {"resolution.h=3e-4", "time.end_s=2e-4"}, "perforation_hemi_h03",
                               "perforation_weldox_hemispherical.json");
   RechtIpsonOptions p2;
