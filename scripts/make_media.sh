@@ -309,7 +309,8 @@ shape_media() {
 }
 
 # Perforation with Johnson–Cook damage (docs/perforation.md): the residual-velocity curves from
-# two studies (the Weldox one: the [long] test's six speeds and 202.9 and 210 m/s, h = 0.3 mm, about 55 minutes),
+# two studies (the Weldox one: exactly the [long] test's study, six speeds at h = 0.3 mm, about 45 minutes
+# on two cores; with --reuse, a copy of that test's output, build/perforation_h03, serves),
 # the damage pictures from a 300 m/s run at the scene's h = 0.6 mm, and the hemispherical nose
 # at 250 and 300 m/s (h = 0.6 mm, about 4 minutes each).
 perforation_media() {
@@ -317,11 +318,11 @@ perforation_media() {
   [[ $REUSE == 1 && -f $W/study.csv ]] ||
     { rm -rf "$W"; "$CSPH" study configs/perforation_weldox_blunt.json --out "$W" -q \
         --set resolution.h=3e-4 --set time.end_s=3e-4 \
-        --vary 'bodies.0.velocity=[0,-200],[0,-202.9],[0,-202.95],[0,-210],[0,-225],[0,-250],[0,-300],[0,-350]'; }
+        --vary 'bodies.0.velocity=[0,-200],[0,-202.95],[0,-225],[0,-250],[0,-300],[0,-350]'; }
   printf "impact_mps,residual_mps\n184.5,0\n" > "$RUNS/borvik_limit.csv"
   "$CSPH" plot --study "$W" --x bodies.0.velocity --y residual_velocity.value --fit recht_ipson \
     --measured "$RUNS/borvik_limit.csv" --measured-label "Børvik et al. 2002: v_bl = 184.5 m/s" \
-    --label "csph, h = 0.3 mm, normalized gradient" \
+    --label "csph, h = 0.3 mm, normalized gradient, colour-potential contact" \
     --title "Blunt projectile, 12 mm Weldox 460 E: residual velocity" \
     --out "$MEDIA/perforation_weldox_residual.png"
   run "$RUNS/weldox_300" configs/perforation_weldox_blunt.json --set 'bodies.0.velocity=[0,-300]' \

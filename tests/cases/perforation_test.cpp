@@ -76,8 +76,9 @@ TEST_CASE("perforation, coarse: the blunt projectile perforates the 12 mm plate 
   // Far above the limit the residual velocity tends to Recht–Ipson's a·v_i (the plug's share of
   // the momentum): at 600 m/s a·sqrt(v_i² − v_bl²) = 496 m/s for the measured v_bl. A coarse
   // run's higher limit lowers it (h = 0.6 mm with the plain sums: v_bl 240 m/s, the residuals
-  // 12–25 % low at 300–400 m/s, docs/perforation.md): within 20 %; measured 456.0 m/s (−8.1 %; 452.9 m/s with the
-  // plain sums). The two runs take about 11 s (the 600 m/s one ends at 58.5 µs, below).
+  // 12–25 % low at 300–400 m/s, docs/perforation.md): within 20 %; measured 440.3 m/s (−11.2 %)
+  // with the scene's colour-potential contact (456.0 m/s with the signed gap, 452.9 m/s with the
+  // signed gap and the plain sums). The 600 m/s run ends at 84 µs (below).
   CHECK(fast.residual == Approx(kRechtIpsonA * std::sqrt(600.0 * 600.0 - kBorvikLimit * kBorvikLimit)).epsilon(0.2));
   // time.end_after_perforation_s (10 µs in the scene): the perforating run ends early, once the
   // projectile is through with no contact active; the one that stops runs to the end.
@@ -108,34 +109,40 @@ TEST_CASE("perforation: the hemispherical scene is the blunt one but for the nos
 }
 
 TEST_CASE("perforation: debris stays out of a hemispherical nose (contact.debris)", "[case][perforation]") {
-  // contact.debris is the signed gap's (its boundary flags; the scene's colour potential has none),
-  // so both runs set contact.formulation "signed_gap". The hemispherical nose on the 12 mm plate (configs/perforation_weldox_hemispherical.json) at
+  // The hemispherical nose on the 12 mm plate (configs/perforation_weldox_hemispherical.json) at
   // 250 m/s, h = 0.6 mm, to 90 µs. The plate's failed particles are squeezed between the nose
-  // and the hole's wall; packed there, a debris particle's colour sum reads a full support, and
-  // with the flag by colour sum alone (contact.debris "colour", the behaviour before) it dropped
-  // out of the contact: the nose ran through the debris, the bodies overlapped by 3.5 spacings
-  // from 81 µs (past one from 66 µs), and at 114 µs a crushed pair flung particles off at
+  // and the hole's wall. contact.debris sets the signed gap's boundary flags, so its two runs set
+  // contact.formulation "signed_gap": packed there, a debris particle's colour sum reads a full
+  // support, and with the flag by colour sum alone (contact.debris "colour", the behaviour before)
+  // it dropped out of the contact: the nose ran through the debris, the bodies overlapped by 3.5
+  // spacings from 81 µs (past one from 66 µs), and at 114 µs a crushed pair flung particles off at
   // 2,400 m/s and put 6 kJ into the bodies (docs/perforation.md, "Debris in the contact").
   // With every failed particle near the other body a boundary particle ("boundary", the
-  // default) the deepest overlap to 90 µs is 0.63 spacings (measured; the two runs take about
-  // 70 s): it must stay below one spacing, where the run's own health check calls the contact
-  // failed (docs/stability.md).
-  auto deepest = [](const std::string& debris, const std::string& dir) {
-    Simulation sim(load_scene(test::config("perforation_weldox_hemispherical.json"),
-                              {"bodies.0.velocity=[0,-250]", "time.end_s=9e-5", "contact.formulation=\"signed_gap\"",
-                               "contact.debris=\"" + debris + "\""}));
+  // default) the deepest overlap to 90 µs is 0.63 spacings (measured; each run takes about
+  // 35 s): it must stay below one spacing, where the run's own health check calls the contact
+  // failed (docs/stability.md). The scene's own contact, the colour potential, flags nothing: a
+  // failed particle pushes by its colour like any other, and it too must hold the debris out
+  // (measured: 0.093 spacings).
+  auto deepest = [](const std::vector<std::string>& contact, const std::string& dir) {
+    std::vector<std::string> sets{"bodies.0.velocity=[0,-250]", "time.end_s=9e-5"};
+    sets.insert(sets.end(), contact.begin(), contact.end());
+    Simulation sim(load_scene(test::config("perforation_weldox_hemispherical.json"), sets));
     const RunResult r = test::run_driver(sim, dir);
     std::ifstream in(std::string(CSPH_BINARY_DIR) + "/" + dir + "/summary.json");
     const json s = json::parse(in);
-    INFO(debris << ": " << r.status);
+    INFO(dir << ": " << r.status);
     CHECK(r.status == "completed");
     return s.at("contact").at("max_overlap_spacings").get<double>();
   };
-  const double boundary = deepest("boundary", "perforation_hemi_debris_boundary");
-  const double colour = deepest("colour", "perforation_hemi_debris_colour");
-  INFO("deepest overlap to 90 us: debris \"boundary\" " << boundary << " spacings, \"colour\" " << colour);
+  const std::string gap = "contact.formulation=\"signed_gap\"";
+  const double boundary = deepest({gap, "contact.debris=\"boundary\""}, "perforation_hemi_debris_boundary");
+  const double colour = deepest({gap, "contact.debris=\"colour\""}, "perforation_hemi_debris_colour");
+  const double potential = deepest({}, "perforation_hemi_debris_potential");
+  INFO("deepest overlap to 90 us, signed gap: debris \"boundary\" " << boundary << " spacings, \"colour\" " << colour
+                                                                    << "; the scene's colour potential " << potential);
   CHECK(boundary < 1.0);
   CHECK(colour > 1.0);  // the failure the option mends is still there without it
+  CHECK(potential < 1.0);
 }
 
 // The [long] checks against the measured limit (Børvik et al. 2002, Part I): v_bl = 184.5 m/s.
