@@ -21,11 +21,11 @@
 #   runs/shape_*    configs/shapes/*.json: three steps each, the first frame is the picture of
 #                   a shape (tube, polygon, conical and ogive rods); seconds
 #
-#   runs/vbl_weldox, runs/vbl_ball_plate, runs/bp_jc{,_rsph}
-#                   the perforation studies and runs of docs/perforation.md (--only perforation):
-#                   about 80 minutes with both cores
+#   runs/vbl_weldox, runs/weldox_300, runs/hemi_{250,300}; runs/vbl_ball_plate, runs/bp_jc{,_rsph}
+#                   the perforation studies and runs of docs/perforation.md (--only perforation:
+#                   both; --only weldox, --only ball_plate_jc: one): about 80 minutes with both cores
 #
-# Usage: bash scripts/make_media.sh [--reuse] [--only rod|ball_plate|taylor|figures|shapes|perforation]
+# Usage: bash scripts/make_media.sh [--reuse] [--only rod|ball_plate|taylor|figures|shapes|perforation|weldox|ball_plate_jc]
 #   --reuse   keep a run whose DIR/summary.json says "completed" instead of running it again
 #   --only    make one case's figures only
 # Environment: CSPH (default build/csph), RUNS (default runs), MEDIA (default media).
@@ -45,8 +45,9 @@ while [[ $# -gt 0 ]]; do
     --only)
       ONLY=${2:-}
       [[ $ONLY == rod || $ONLY == ball_plate || $ONLY == taylor || $ONLY == figures || $ONLY == shapes ||
-         $ONLY == perforation ]] ||
-        { echo "make_media.sh: --only takes rod, ball_plate, taylor, figures, shapes or perforation" >&2; exit 2; }
+         $ONLY == perforation || $ONLY == weldox || $ONLY == ball_plate_jc ]] ||
+        { echo "make_media.sh: --only takes rod, ball_plate, taylor, figures, shapes, perforation, weldox or ball_plate_jc" >&2
+          exit 2; }
       shift ;;
     -h|--help) sed -n '2,33p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "make_media.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
@@ -313,8 +314,8 @@ shape_media() {
 # on two cores; with --reuse, a copy of that test's output, build/perforation_h03, serves),
 # the damage pictures from a 300 m/s run at the scene's h = 0.6 mm, and the hemispherical nose
 # at 250 and 300 m/s (h = 0.6 mm, about 4 minutes each).
-perforation_media() {
-  local W=$RUNS/vbl_weldox B=$RUNS/vbl_ball_plate
+weldox_media() {
+  local W=$RUNS/vbl_weldox
   [[ $REUSE == 1 && -f $W/study.csv ]] ||
     { rm -rf "$W"; "$CSPH" study configs/perforation_weldox_blunt.json --out "$W" -q \
         --set resolution.h=3e-4 --set time.end_s=3e-4 \
@@ -336,6 +337,12 @@ perforation_media() {
     --set time.end_s=1.5e-4
   "$CSPH" compare "$RUNS/hemi_250" "$RUNS/hemi_300" --label "250 m/s" --label "300 m/s" --times 0,40us,80us,140us \
     --field damage --region -25 25 -35 15 --out "$MEDIA/perforation_weldox_hemispherical_damage_h06.png"
+}
+
+# The paper's ball-plate case with Johnson-Cook damage (docs/perforation.md): its residual-velocity
+# curve (h = 0.4 mm) and the RSPH/CSPH damage picture at 200 m/s.
+ball_plate_jc_media() {
+  local B=$RUNS/vbl_ball_plate
   [[ $REUSE == 1 && -f $B/study.csv ]] ||
     { rm -rf "$B"; "$CSPH" study configs/ball_plate_jc.json --set resolution.h=4e-4 --out "$B" -q \
         --vary 'bodies.0.velocity=[0,-100],[0,-125],[0,-150],[0,-175],[0,-200],[0,-300]'; }
@@ -350,12 +357,14 @@ perforation_media() {
 }
 
 case $ONLY in
-  perforation) perforation_media ;;
+  perforation) weldox_media; ball_plate_jc_media ;;
+  weldox) weldox_media ;;
+  ball_plate_jc) ball_plate_jc_media ;;
   shapes) shape_media ;;
   rod) rod_media ;;
   ball_plate) ball_plate_media ;;
   taylor) taylor_media ;;
   figures) figure_media ;;
-  all) rod_media; ball_plate_media; taylor_media; figure_media; shape_media; perforation_media ;;
+  all) rod_media; ball_plate_media; taylor_media; figure_media; shape_media; weldox_media; ball_plate_jc_media ;;
 esac
 echo "figures in $MEDIA/ (see $MEDIA/README.md)"
