@@ -26,4 +26,8 @@ target_compile_definitions(csph_render_tests PRIVATE CSPH_EXECUTABLE="$<TARGET_F
 add_dependencies(csph_render_tests csph)
 
 add_test(NAME csph_render_tests COMMAND csph_render_tests)
-set_tests_properties(csph_render_tests PROPERTIES LABELS render TIMEOUT 300)
+# The timeout guards a hang, not speed: alone the render tests take about 9 s on two cores, but
+# on a VM whose cores are busy with other runs they took over 300 s (measured 2026-12-22: Mesa's
+# llvmpipe compiles its shaders at run time, and each mprotect of the compiled code then took about
+# 7 ms, 3,923 of them in the revolved-view test alone).
+set_tests_properties(csph_render_tests PROPERTIES LABELS render TIMEOUT 900)
