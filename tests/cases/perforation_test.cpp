@@ -215,7 +215,7 @@ TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt
   // Recht–Ipson fit (a, p free) and the bracket, as Børvik et al. defined theirs (between the
   // highest shot that stopped and the lowest that perforated): 200 m/s must stop and 1.1 × 184.5 =
   // 202.95 m/s perforate. Measured (docs/perforation.md, "The contact that cannot make energy"):
-  // 200 m/s stops (rebounding at 6.3 m/s), 202.95 m/s cuts the plug out and follows it at 5.85
+  // 200 m/s stops (rebounding at 6.6 m/s at 300 µs), 202.95 m/s cuts the plug out and follows it at 5.85
   // m/s, 225–350 m/s perforate at 77.6, 125.5, 188.4 and 238.5 m/s. The fit: v_bl = 202.8 m/s
   // (+9.9 %), a = 0.85, p = 1.97; the bracket 200–202.95 m/s: within both tolerances, but on their
   // line. The outcome at 202.95 m/s flips with a few hundredths of a m/s (with the signed gap it
@@ -223,7 +223,8 @@ TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt
   // perforated, 184.8 m/s did not), so a small change anywhere in the model can flip this test.
   // The limit falls with finer particles (a local damage law; 189.5 m/s at h = 0.2 mm with the
   // signed gap), so this is the figure at this resolution, not a converged one. The residual at
-  // 300 m/s is 8.4 % under Recht–Ipson's through the measured limit. About 90 core-minutes.
+  // 300 m/s is 8.4 % under Recht–Ipson's through the measured limit. Its run (2026-12-22): these
+  // figures, in 3,248 s with two runs at once (the cores shared for a while with other runs).
   check_curve(study_curve({200.0, 1.1 * kBorvikLimit, 225.0, 250.0, 300.0, 350.0},
                           {"resolution.h=3e-4", "time.end_s=3e-4"}, "perforation_h03"),
               true);
@@ -276,7 +277,8 @@ TEST_CASE("perforation: the ballistic limit of the hemispherical nose on 12 mm W
   // nose"): 73.3, 142.1, 185.2 m/s, v_bl = 264.7 m/s (−9.4 %). A fourth speed does not run with the
   // signed gap: at 350 m/s the run goes unstable at 11 µs (a plate particle on the axis under the
   // nose's tip crushed past the Hugoniot's limit); not tried with the colour potential. At h = 0.6
-  // mm with the signed gap (five speeds, a and p free): 274.0 m/s.
+  // mm with the signed gap (five speeds, a and p free): 274.0 m/s. Its run (2026-12-22): these
+  // figures, in 2,973 s (the cores shared with a test suite for half of it).
   const Curve c = study_curve({250.0, 275.0, 300.0, 325.0}, {"resolution.h=3e-4", "time.end_s=2e-4"}, "perforation_hemi_h03",
                               "perforation_weldox_hemispherical.json");
   RechtIpsonOptions p2;
