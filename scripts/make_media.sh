@@ -311,7 +311,7 @@ shape_media() {
 
 # Perforation with Johnson–Cook damage (docs/perforation.md): the residual-velocity curves from
 # two studies (the Weldox one: exactly the [long] test's study, six speeds at h = 0.3 mm, about 45 minutes
-# on two cores; with --reuse, a copy of that test's output, build/perforation_h03, serves),
+# on two cores; with --reuse, a copy of that test's output, build/tests/perforation_h03, serves),
 # the damage pictures from a 300 m/s run at the scene's h = 0.6 mm, and the hemispherical nose
 # at 250 and 300 m/s (h = 0.6 mm, about 4 minutes each).
 weldox_media() {

@@ -56,7 +56,11 @@ check_refused(missing_file ${WORK}/no_such_scene.json "no such file" "")
 check_refused(set_unknown_key ${SRC}/configs/rod_impact.json "resolution.hh" "--set;resolution.hh=1")
 check_refused(set_bad_json ${SRC}/configs/rod_impact.json "expected a JSON value" "--set;contact.method=csph")
 check_refused(set_bad_index ${SRC}/configs/rod_impact.json "bodies.7" "--set;bodies.7.velocity=[0,1]")
-math(EXPR count "${count} + 4")
+# A combination refused: the colour potential has no friction (a scene that sets both).
+check_refused(colour_potential_friction ${SRC}/configs/rod_anvil.json
+              "contact.friction: expected 0 with contact.formulation \"colour_potential\""
+              "--set;contact.formulation=\"colour_potential\";--set;contact.friction=0.2;--set;time.max_steps=2")
+math(EXPR count "${count} + 5")
 
 # A file nested 200,000 levels deep (it crashed the reader's recursive steps once) and one over
 # the 16 MiB a scene may have.
