@@ -1,6 +1,8 @@
 # csph tests (Catch2 v2). Labels: "unit" (operators, laws), "case" (whole scenes at CI size),
 # "render" (off-screen frames), "cli" (the command line, hostile run directories, two writers),
 # "replay" (the fuzz corpora without the fuzzer), "long" (opt-in physics runs: ctest -L long).
+# Known gaps (docs/known_gaps.md) are [long][known_gap][!mayfail]: the default suite holds no
+# test that cannot fail (the test no_mayfail, tests/no_mayfail.cmake, fails on one).
 find_package(Catch2 REQUIRED)
 find_package(GSL REQUIRED)
 
@@ -19,12 +21,19 @@ target_compile_definitions(csph_case_tests PRIVATE CSPH_SOURCE_DIR="${PROJECT_SO
                                                    CSPH_EXECUTABLE="$<TARGET_FILE:csph>")
 add_dependencies(csph_case_tests csph)  # stability_test.cpp runs the executable
 
-add_test(NAME unit COMMAND csph_unit_tests)
+add_test(NAME unit COMMAND csph_unit_tests "~[long]")
 set_tests_properties(unit PROPERTIES LABELS "unit")
+add_test(NAME unit_long COMMAND csph_unit_tests "[long]")
+set_tests_properties(unit_long PROPERTIES LABELS "long" DISABLED $<NOT:$<BOOL:${CSPH_LONG_TESTS}>>)
 add_test(NAME cases COMMAND csph_case_tests "~[long]")
 set_tests_properties(cases PROPERTIES LABELS "case")
 add_test(NAME cases_long COMMAND csph_case_tests "[long]")
 set_tests_properties(cases_long PROPERTIES LABELS "long" DISABLED $<NOT:$<BOOL:${CSPH_LONG_TESTS}>>)
+
+# The default suite holds no [!mayfail] test (known gaps are [long]; docs/known_gaps.md).
+add_test(NAME no_mayfail COMMAND ${CMAKE_COMMAND} "-DBINARIES=$<TARGET_FILE:csph_unit_tests>;$<TARGET_FILE:csph_case_tests>"
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/no_mayfail.cmake)
+set_tests_properties(no_mayfail PROPERTIES LABELS "unit")
 
 # The command line: bad input is refused with exit code 2 and a message naming file and key.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DCSPH=$<TARGET_FILE:csph> -DSRC=${PROJECT_SOURCE_DIR}

@@ -346,8 +346,9 @@ void Contact::paper_forces(const ParticleSet& ps) {
   };
 
   const int m = int(near_.size());
-  // acc[0] the pairs, acc[1] the damping power, summed in a fixed order (core/ordered_sum.h).
-  const auto [pairs, power] = ordered_sum<2, 64, true>(m, [&](int q, std::array<double, 2>& acc) {
+  // acc[0] the pairs, acc[1] the damping power, acc[2] the springs' energy, summed in a fixed
+  // order (core/ordered_sum.h).
+  const auto [pairs, power, energy] = ordered_sum<3, 64, true>(m, [&](int q, std::array<double, 3>& acc) {
     double& pairs = acc[0];
     double& power = acc[1];
     const int i = near_[q];
@@ -367,6 +368,7 @@ void Contact::paper_forces(const ParticleSet& ps) {
       if (low) {
         ++pairs;
         power += r.power;
+        acc[2] += 0.5 * r.k * r.p * r.p;  // the spring's ½ k p² (its force k p along n_av)
       }
     }
     force_[i] = f;
@@ -376,6 +378,7 @@ void Contact::paper_forces(const ParticleSet& ps) {
   });
   active_pairs_ = int(pairs);
   damping_power_ = power;
+  spring_energy_ = energy;
 }
 
 void Contact::signed_gap_forces(const ParticleSet& ps) {
@@ -443,8 +446,9 @@ void Contact::signed_gap_forces(const ParticleSet& ps) {
       }
     wsum_[i] = s;
   }
-  // Pass 2: F_ij = σ_ij ½(A_i w/S_i + A_j w/S_j) n on the low particle (opposite on the high).
-  const auto [pairs, power] = ordered_sum<2, 64, true>(m, [&](int q, std::array<double, 2>& acc) {
+  // Pass 2: F_ij = σ_ij ½(A_i w/S_i + A_j w/S_j) n on the low particle (opposite on the high);
+  // acc[2] the springs' energy ½ k p², k = K share/d0 the pair's spring.
+  const auto [pairs, power, energy] = ordered_sum<3, 64, true>(m, [&](int q, std::array<double, 3>& acc) {
     double& pairs = acc[0];
     double& power = acc[1];
     const int i = near_[q];
@@ -473,6 +477,7 @@ void Contact::signed_gap_forces(const ParticleSet& ps) {
       if (i == a) {
         ++pairs;
         power += scale * g.damp * g.pdot * share + fric_power;
+        acc[2] += 0.5 * scale * g.kmod / g.d0 * share * g.p * g.p;
       }
     }
     force_[i] = f;
@@ -482,6 +487,7 @@ void Contact::signed_gap_forces(const ParticleSet& ps) {
   });
   active_pairs_ = int(pairs);
   damping_power_ = power;
+  spring_energy_ = energy;
 }
 
 void Contact::potential_forces(const ParticleSet& ps) {
@@ -545,7 +551,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
   gabs_.assign(phi_.size(), 0.0);
   // Pass 1: per particle and other body, the colour c, its gradient and rate, the depth δ and
   // φ = ∂U/∂c (spring and rate term, never attractive).
-  const auto [pairs, power] = ordered_sum<2, 64, true>(m, [&](int k, std::array<double, 2>& acc) {
+  const auto [pairs, power, energy] = ordered_sum<3, 64, true>(m, [&](int k, std::array<double, 3>& acc) {
     const int i = near_[k];
     const Vec2 vi = ps.v[i];
     const double Vi = ps.m[i] / ps.rho[i];
@@ -604,11 +610,13 @@ void Contact::potential_forces(const ParticleSet& ps) {
       pmax = std::max(pmax, delta);
       acc[0] += count;
       acc[1] += scale * damp * Ai * ddot;
+      acc[2] += scale * 0.25 * kmod * delta * delta * Ai / d0;  // U_iB = ½ (K/2) δ² A_i/d0
     }
     penetration_[i] = pmax;
   });
   active_pairs_ = int(pairs);
   damping_power_ = power;
+  spring_energy_ = energy;
 
   // Pass 2: the force on i, Σ_j −φ_i ∂c_i/∂x_i|_j − φ_j ∂c_j/∂x_i, each pair's the same (bit for
   // bit, opposite) from both sides; the stiffness for the step: i's own and its share of j's.

@@ -99,6 +99,13 @@ class Contact {
   // Axial (z/y) force that the other bodies exert on body b, N (per unit depth in plane strain).
   double axial_force_on(int b) const;
   double damping_power() const { return damping_power_; }  // W, ≥ 0: the rate term's and friction's
+  // The energy the penalty springs hold at the last evaluation, J (per unit depth in plane
+  // strain): Σ ½ k p² over the acting pairs (the paper's and the signed gap's spring k p along
+  // the pair normal), Σ U_iB for the colour potential. Measured from the springs themselves, so
+  // that the energy a contact creates (its work on the bodies beyond what its springs hold and
+  // its dashpot took) shows in the balance (Simulation::energies, `contact_created`).
+  double spring_energy() const { return spring_energy_; }
+  void restore_spring_energy(double e) { spring_energy_ = e; }  // from a checkpoint
   // Deepest overlap of the last evaluation: metres, and in spacings ((d_i + d_j)/2).
   double max_overlap_m() const { return max_overlap_m_; }
   double max_overlap_spacings() const { return max_overlap_sp_; }
@@ -148,6 +155,7 @@ class Contact {
   std::vector<double> body_force_z_;
   int active_pairs_ = 0;
   double damping_power_ = 0.0;
+  double spring_energy_ = 0.0;
   double max_overlap_m_ = 0.0, max_overlap_sp_ = 0.0;
   int max_overlap_particle_ = -1;
   double stable_dt_ = std::numeric_limits<double>::infinity();

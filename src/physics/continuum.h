@@ -62,6 +62,11 @@ struct ContinuumParams {
   // particles paired up into voids (docs/perforation.md, "Balsara's switch"), so no scene uses
   // it yet. false = the paper's (f = 1).
   bool balsara = false;
+  // The same factor on failed particles only (viscosity.failed_shear_correction "balsara", the
+  // default): failed material has no strength, and the linear term would give a failed plug band
+  // the viscous shear stress ρ α c h γ̇/8 of an intact one (tests/cases/modules_test.cpp,
+  // "failed particles sheared"). Debris in compression keeps its viscosity (f → 1).
+  bool balsara_failed = false;
   // Artificial stress (artificial_stress.epsilon, .exponent; Monaghan 2000, J. Comput. Phys. 159,
   // 290; Gray, Monaghan & Swift 2001, Comput. Methods Appl. Mech. Eng. 190, 6641): against the
   // tensile instability, each pair's stress term σ_i/ρ_i² + σ_j/ρ_j² gains (R_i + R_j) f_ij^n,
@@ -104,7 +109,8 @@ inline double artificial_stress_axis_weight(const ContinuumParams& prm, double r
 // last velocity gradient (see ContinuumParams::balsara): ∇·v = tr D (with the hoop rate),
 // |∇×v| = 2|Ω_rz|.
 inline double viscosity_sound_speed(const ParticleSet& ps, const ContinuumParams& prm, int i) {
-  if (!prm.balsara) return ps.cs[i];
+  const bool failed = prm.balsara_failed && !ps.failed.empty() && ps.failed[i];
+  if (!prm.balsara && !failed) return ps.cs[i];
   const Sym4& D = ps.D[i];
   const double div = std::abs(D.rr + D.zz + D.tt), curl = 2.0 * std::abs(ps.spin[i]);
   return ps.cs[i] * div / (div + curl + 1e-4 * ps.cs[i] / prm.h);

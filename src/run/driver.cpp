@@ -56,6 +56,27 @@ std::string clock_text(double s) {
   return buf;
 }
 
+// Energy created by the contact or a wall past this share of the initial energy warns.
+constexpr double kCreatedWarn = 0.01;
+
+// What to try when the contact the run used (`formulation`) let the bodies through, or made
+// energy: the options measured to do better (docs/stability.md).
+std::string overlap_advice(const std::string& formulation) {
+  if (formulation == "paper")
+    return "Try contact.formulation \"colour_potential\" or \"signed_gap\", which keep pushing past one spacing.";
+  if (formulation == "signed_gap")
+    return "Try contact.formulation \"colour_potential\" (the rods at +-1000 m/s: 0.36 spacings against the "
+           "signed gap's 2.0), a finer resolution.h or a larger contact.penalty_scale.";
+  return "Try a finer resolution.h or a larger contact.penalty_scale (and a smaller time.cfl with it).";
+}
+std::string created_advice(const std::string& formulation) {
+  if (formulation == "colour_potential")
+    return "The colour potential's energy is exact only while its parameters hold still: its K = rho c^2 "
+           "and the volumes m/rho move as the bodies deform (docs/stability.md, the energy balance).";
+  return "A pressed slide makes energy with contact.formulation \"" + formulation +
+         "\" (switching pair normals): try \"colour_potential\", whose forces are the gradient of an energy.";
+}
+
 class History {
  public:
   // A fresh history, or (resume_step ≥ 0) the one of a restarted run: its rows after that step
@@ -77,9 +98,14 @@ class History {
     for (const auto& p : sim.scene().probes)
       h << ",probe." << p.name << ".vz_mps,probe." << p.name << ".vr_mps,probe." << p.name
         << ".stress_zz_Pa,probe." << p.name << ".pressure_Pa,probe." << p.name << ".uz_m";
-    if (sim.contact()) h << ",contact_force_N,contact_pairs,overlap_m,overlap_spacings";
+    if (sim.contact()) h << ",contact_force_N,contact_pairs,overlap_m,overlap_spacings,contact_work_J,contact_created_J";
+    walls_ = std::any_of(sim.scene().walls.begin(), sim.scene().walls.end(),
+                         [](const WallDesc& w) { return w.method != "mirror"; });
+    grips_ = sim.held_particles() > 0;
+    if (walls_) h << ",wall_J";
+    if (grips_) h << ",grip_work_J";
     if (plastic_) h << ",plastic_J,max_plastic_strain";
-    if (fracture_) h << ",failed_count";
+    if (fracture_) h << ",failed_count,failed_debris";
     if (damage_) h << ",max_damage";
     if (thermal_) h << ",max_temperature_K";
     h << ",escaped_particles";
@@ -122,14 +148,17 @@ class History {
     if (sim_.contact())
       r << "," << fmt17(nb > 1 ? sim_.contact()->axial_force_on(1) : 0.0) << ","
         << sim_.contact()->active_pairs() << "," << fmt17(sim_.contact()->max_overlap_m()) << ","
-        << fmt17(sim_.contact()->max_overlap_spacings());
+        << fmt17(sim_.contact()->max_overlap_spacings()) << "," << fmt17(en.contact_work) << ","
+        << fmt17(en.contact_created());
+    if (walls_) r << "," << fmt17(en.wall);
+    if (grips_) r << "," << fmt17(en.grip);
     if (plastic_)
       r << "," << fmt17(en.plastic) << ","
         << fmt17(*std::max_element(ps.plastic_strain.begin(), ps.plastic_strain.end()));
-    if (fracture_) r << "," << std::count(ps.failed.begin(), ps.failed.end(), 1);
+    const Simulation::Escapees esc = sim_.escapees();
+    if (fracture_) r << "," << std::count(ps.failed.begin(), ps.failed.end(), 1) << "," << esc.debris;
     if (damage_) r << "," << fmt17(*std::max_element(ps.damage.begin(), ps.damage.end()));
     if (thermal_) r << "," << fmt17(*std::max_element(ps.temperature.begin(), ps.temperature.end()));
-    const Simulation::Escapees esc = sim_.escapees();
     r << "," << esc.total;
     // Each body's extent: axial length (highest − lowest particle plus one spacing, so a
     // lattice body at t = 0 reads its nominal length) and largest radius (|r|/|x| plus half a
@@ -153,7 +182,7 @@ class History {
   const Simulation& sim_;
   std::vector<int> probes_;
   std::vector<Vec2> x0_;
-  bool plastic_ = false, fracture_ = false, damage_ = false, thermal_ = false;
+  bool plastic_ = false, fracture_ = false, damage_ = false, thermal_ = false, walls_ = false, grips_ = false;
   std::ofstream out_;
 };
 
@@ -300,6 +329,8 @@ json DriverState::to_json() const {
               {"last_contact_s", last_contact_s},
               {"max_energy_error", max_energy_error},
               {"max_escaped", max_escaped},
+              {"max_debris", max_debris},
+              {"max_created_J", max_created_J},
               {"first_escape_s", first_escape_s},
               {"max_overlap_m", max_overlap_m},
               {"max_overlap_spacings", max_overlap_spacings},
@@ -337,6 +368,8 @@ DriverState DriverState::parse(const std::string& text) {
   // Run health (added after the checkpoint format's first version: absent means none seen).
   if (j.contains("max_escaped")) d.max_escaped = long(number("max_escaped"));
   if (j.contains("first_escape_s")) d.first_escape_s = number("first_escape_s");
+  if (j.contains("max_debris")) d.max_debris = long(number("max_debris"));
+  if (j.contains("max_created_J")) d.max_created_J = number("max_created_J");
   if (j.contains("max_overlap_m")) {
     d.max_overlap_m = number("max_overlap_m");
     d.max_overlap_spacings = number("max_overlap_spacings");
@@ -453,6 +486,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       if (std::find(wanted.begin(), wanted.end(), f) == wanted.end()) wanted.push_back(f);
 
   if (!opt.restart) write_file_atomic((dir / "scene.json").string(), scene.resolved.dump(2) + "\n");
+  for (const auto& w : scene.input_warnings) std::fprintf(stderr, "csph: warning: %s\n", w.c_str());
   // Probes follow the particle nearest their position at t = 0: located before a restart
   // replaces the initial state.
   std::vector<int> probes;
@@ -481,7 +515,10 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   double &next_hist = ds.next_history_s, &next_frame = ds.next_frame_s;
   double &first_contact = ds.first_contact_s, &last_contact = ds.last_contact_s;
   double& max_energy_err = ds.max_energy_error;
-  const double e0_total = ds.initial_energy_J, e_scale = ds.energy_scale_J;
+  const double e0_total = ds.initial_energy_J, e_scale0 = ds.energy_scale_J;
+  // The energy the relative errors are of: the initial (total, or kinetic if larger), or the
+  // work the grips have put in if that is larger (a tensile test starts from rest).
+  auto energy_scale = [&](const Energies& en) { return std::max(e_scale0, std::abs(en.grip)); };
   auto& reasons = ds.limited_by;
   const double wall_before = ds.wall_seconds;  // of the runs this one continues
   const double t_end = scene.end_s;
@@ -572,7 +609,10 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       const Energies en = sim.energies();
       const Simulation::Escapees esc = history.row(en);
       if (esc.total > max_escaped) max_escaped = esc.total;
+      ds.max_debris = std::max(ds.max_debris, esc.debris);
       if (esc.total > 0 && first_escape < 0) first_escape = sim.time();
+      ds.max_created_J = std::max(ds.max_created_J, en.created());
+      const double e_scale = energy_scale(en);
       if (e_scale > 0) {
         const double err = std::abs(en.total() - e0_total) / e_scale;
         max_energy_err = std::max(max_energy_err, err);
@@ -720,6 +760,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   res.steps = sim.step();
   res.wall_seconds = wall_before + wall();
   const Energies en = sim.energies();
+  const double e_scale = energy_scale(en);
   json s;
   s["status"] = res.status;
   if (!res.message.empty()) s["message"] = res.message;
@@ -747,21 +788,45 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
                  {"internal_shear_elastic_J", en.shear_elastic},
                  {"internal_volumetric_and_heat_J", en.internal - en.shear_elastic - en.plastic},
                  {"relative_error", e_scale > 0 ? std::abs(en.total() - e0_total) / e_scale : 0.0},
-                 {"max_relative_error", max_energy_err}};
+                 {"max_relative_error", max_energy_err},
+                 // What each boundary term did: the grips' work on the bodies, the contact's
+                 // work from them, and the energy created (Energies::created: the contact's
+                 // beyond its springs and dashpot, the walls'), its largest at a history row.
+                 {"grip_work_J", en.grip},
+                 {"contact_work_J", en.contact_work},
+                 {"contact_created_J", en.contact_created()},
+                 {"created_J", en.created()},
+                 {"max_created_J", ds.max_created_J},
+                 {"created_relative", e_scale > 0 ? ds.max_created_J / e_scale : 0.0}};
+  if (e_scale > 0 && ds.max_created_J > kCreatedWarn * e_scale) {
+    char w[600];
+    std::snprintf(w, sizeof w,
+                  "the %s created energy: %.3g J at most, %.2g %% of the initial energy (past %.0f %%; "
+                  "energy.created_J, counted in energy.relative_error). %s",
+                  sim.contact() && en.contact_created() > 0.0 ? "contact" : "boundary",
+                  ds.max_created_J, 100.0 * ds.max_created_J / e_scale, 100.0 * kCreatedWarn,
+                  sim.contact() ? created_advice(scene.contact.formulation).c_str() : "");
+    s["warnings"].push_back(w);
+    std::fprintf(stderr, "csph: warning: %s\n", w);
+  }
   s["momentum_z_kgmps"] = {{"final", sim.momentum_z()}, {"abs_sum", sim.abs_momentum_z()}};
   s["time_step"] = {{"last_s", sim.last_limit().dt}, {"limited_by", reasons}};
+  for (const auto& w : scene.input_warnings) s["warnings"].push_back(w);
   // Run health: particles that left their body (Simulation::escapees, docs/stability.md).
   {
     const auto esc = sim.escapees();
     max_escaped = std::max(max_escaped, esc.total);
+    ds.max_debris = std::max(ds.max_debris, esc.debris);
     s["escaped_particles"] = {{"final", esc.total}, {"final_isolated", esc.isolated},
                               {"final_fast", esc.fast}, {"max", max_escaped},
                               {"first_time_s", first_escape >= 0 ? json(first_escape) : json(nullptr)},
                               {"speed_limit_mps", esc.speed_limit}};
+    // Failed particles that left their body: fracture debris, reported, not warned of.
+    s["failed_debris"] = {{"final", esc.debris}, {"max", ds.max_debris}};
     if (max_escaped > 0) {
       char w[400];
       std::snprintf(w, sizeof w,
-                    "%ld particles left their body (no neighbour of their own body within the kernel's "
+                    "%ld intact particles left their body (no neighbour of their own body within the kernel's "
                     "reach, or faster than %.3g m/s = %.0fx the largest initial speed), first at t = %.3g s; "
                     "%ld at the end. The run is not to be trusted there (docs/stability.md, run health).",
                     max_escaped, esc.speed_limit, Simulation::kFastFactor, first_escape, esc.total);
@@ -787,10 +852,11 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       char w[400];
       std::snprintf(w, sizeof w,
                     "the bodies interpenetrated by more than one particle spacing (%.3g spacings, %.3g m, "
-                    "deepest at t = %.3g s; first past one spacing at t = %.3g s): the contact did not hold "
-                    "there (docs/stability.md, contact at penetration speeds: contact.formulation "
-                    "\"signed_gap\").",
-                    ds.max_overlap_spacings, ds.max_overlap_m, ds.max_overlap_time_s, ds.first_deep_overlap_s);
+                    "deepest at t = %.3g s; first past one spacing at t = %.3g s): the contact "
+                    "(contact.formulation \"%s\") did not hold there (docs/stability.md, contact at "
+                    "penetration speeds). %s",
+                    ds.max_overlap_spacings, ds.max_overlap_m, ds.max_overlap_time_s, ds.first_deep_overlap_s,
+                    scene.contact.formulation.c_str(), overlap_advice(scene.contact.formulation).c_str());
       s["warnings"].push_back(w);
       std::fprintf(stderr, "csph: warning: %s\n", w);
     }

@@ -63,6 +63,8 @@ struct DriverState {
   double max_energy_error = 0.0, initial_energy_J = 0.0, energy_scale_J = 0.0;
   long max_escaped = 0;          // run health: most particles out of their body at a history row
   double first_escape_s = -1.0;  // when the first left (−1: none)
+  long max_debris = 0;           // most failed particles out of their body (fracture debris)
+  double max_created_J = 0.0;    // most energy created (Energies::created) at a history row
   // Contact overlap (Contact::max_overlap_m), every step: the deepest and when; the first time
   // past one spacing (−1: never).
   double max_overlap_m = 0.0, max_overlap_spacings = 0.0, max_overlap_time_s = -1.0;

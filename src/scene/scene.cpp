@@ -223,7 +223,8 @@ bool is_history_column(const std::string& c, const SceneDesc& sc) {
       "time_s", "step", "dt_s", "kinetic_J", "internal_J", "contact_stored_J", "contact_damped_J", "total_J",
       "momentum_z_kgmps", "abs_momentum_z_kgmps", "contact_force_N", "contact_pairs", "overlap_m",
       "overlap_spacings", "plastic_J",
-      "max_plastic_strain", "failed_count", "max_damage", "max_temperature_K", "escaped_particles"};
+      "max_plastic_strain", "failed_count", "failed_debris", "max_damage", "max_temperature_K", "escaped_particles",
+      "contact_work_J", "contact_created_J", "wall_J", "grip_work_J"};
   if (std::find(always.begin(), always.end(), c) != always.end()) return true;
   for (const auto& b : sc.bodies)
     for (const char* q : {".mean_vz_mps", ".momentum_z_kgmps", ".length_m", ".max_radius_m"})
@@ -333,6 +334,7 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
     sc.visc_alpha = vis->number("alpha", 1.0, Bounds::range(0.0, 100.0));
     sc.visc_beta = vis->number("beta", 1.0, Bounds::range(0.0, 100.0));
     sc.visc_shear_correction = vis->string("shear_correction", "none", {"none", "balsara"});
+    sc.visc_failed_shear_correction = vis->string("failed_shear_correction", "balsara", {"none", "balsara"});
   }
   if (auto as = root.child("artificial_stress")) {
     sc.art_epsilon = as->number("epsilon", 0.3, Bounds::range(0.0, 2.0));
@@ -543,7 +545,59 @@ SceneDesc parse_scene(const json& doc, const std::string& file) {
 
   reader.check_all_read();
   sc.resolved = reader.resolved();
+  sc.input_warnings = input_warnings(sc);
   return sc;
+}
+
+// Johnson–Cook damage whose failure strain can go negative where the scene can take it: the
+// stress term D1 + D2 exp(D3 σ*) crosses zero at σ* = ln(−D1/D2)/D3 (when −D1/D2 > 0), and the
+// log rate term 1 + D4 ln ε̇* at ε̇* = exp(−1/D4) (D4 < 0). Past either the law has no failure
+// strain: ε_f is floored (min_failure_strain, else 1e-12) and the particle fails at its first
+// plastic step, which is the law's range ending, not the material failing. Triaxiality reaches
+// any value under hydrostatic tension (a reflected wave, a clamped rim), so only a
+// max_triaxiality below the crossing keeps the law inside its range.
+std::vector<std::string> input_warnings(const SceneDesc& sc) {
+  std::vector<std::string> out;
+  for (const auto& m : sc.materials) {
+    const FractureDesc& f = m.fracture;
+    if (f.type != "johnson_cook") continue;
+    const std::string where = sc.file + ": materials." + m.name + ".fracture";
+    if ((f.D2 == 0.0 || f.D3 == 0.0) && f.D1 + f.D2 <= 0.0) {
+      out.push_back(where + ": the Johnson-Cook failure strain D1 + D2 exp(D3 sigma*) = " +
+                    std::to_string(f.D1 + f.D2) + " is not positive at any triaxiality: every particle fails at "
+                    "its first plastic step. Check D1 and D2.");
+    } else if (f.D2 != 0.0 && f.D3 != 0.0 && -f.D1 / f.D2 > 0.0) {
+      const double cross = std::log(-f.D1 / f.D2) / f.D3;
+      // Sign of the stress term just above the crossing (σ* > cross): D2 D3 exp(...) decides.
+      const bool negative_above = f.D2 * f.D3 < 0.0;
+      // Below the crossing: any σ* is reached under enough pressure; above it: unless capped.
+      const bool reached = !negative_above || !f.max_triaxiality || *f.max_triaxiality > cross;
+      if (reached) {
+        char fix[160];
+        if (negative_above)
+          std::snprintf(fix, sizeof fix, "Set max_triaxiality below %.3g (the fit's tested range) or min_failure_strain.", cross);
+        else
+          std::snprintf(fix, sizeof fix, "Set min_failure_strain.");
+        char w[700];
+        std::snprintf(w, sizeof w,
+                      "%s: the Johnson-Cook failure strain D1 + D2 exp(D3 sigma*) = %.3g + %.3g exp(%.3g sigma*) "
+                      "is negative %s a triaxiality sigma* = %.3g; there the law has no failure strain and "
+                      "a particle fails at its first plastic step (its epsilon_f floored at %.3g). %s",
+                      where.c_str(), f.D1, f.D2, f.D3, negative_above ? "above" : "below", cross,
+                      std::max(f.min_failure_strain, 1e-12), fix);
+        out.push_back(w);
+      }
+    }
+    if (f.D4 < 0.0 && f.rate_form == "log") {
+      char w[500];
+      std::snprintf(w, sizeof w,
+                    "%s: the Johnson-Cook rate term 1 + D4 ln(rate/reference) with D4 = %.3g is negative above "
+                    "a strain rate of %.3g 1/s: there the failure strain is floored and a particle fails at once.",
+                    where.c_str(), f.D4, f.reference_strain_rate * std::exp(-1.0 / f.D4));
+      out.push_back(w);
+    }
+  }
+  return out;
 }
 
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides) {

@@ -200,6 +200,9 @@ struct SceneDesc {
   double visc_alpha = 1.0;
   double visc_beta = 1.0;
   std::string visc_shear_correction = "none";  // "none" (paper) | "balsara" (ContinuumParams::balsara)
+  // Between failed particles: "balsara" (Balsara's factor on the failed ones whatever
+  // shear_correction says: failed material carries no viscous shear) | "none" (as intact)
+  std::string visc_failed_shear_correction = "balsara";
   // artificial stress (Monaghan 2000; ContinuumParams::art_epsilon): 0 = off (the paper)
   double art_epsilon = 0.0;
   double art_exponent = 4.0;
@@ -215,6 +218,9 @@ struct SceneDesc {
   OutputDesc output;
 
   nlohmann::json resolved;  // the scene as run, every default filled in
+  // Warnings about the input itself (input_warnings): printed when a run starts, kept in its
+  // summary.json's warnings.
+  std::vector<std::string> input_warnings;
 
   double spacing() const { return h / nph; }
 };
@@ -223,5 +229,9 @@ struct SceneDesc {
 // Throws SceneError with a message naming the file, the key and what was expected.
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 SceneDesc parse_scene(const nlohmann::json& doc, const std::string& file);
+// What in a valid scene is likely not what its author meant (parse_scene fills
+// SceneDesc::input_warnings with them): a Johnson–Cook failure strain that goes negative within
+// the triaxiality or strain-rate range the scene can reach.
+std::vector<std::string> input_warnings(const SceneDesc& sc);
 
 }  // namespace csph

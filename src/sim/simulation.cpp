@@ -81,6 +81,7 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   cprm_.alpha = scene_.visc_alpha;
   cprm_.beta = scene_.visc_beta;
   cprm_.balsara = scene_.visc_shear_correction == "balsara";
+  cprm_.balsara_failed = scene_.visc_failed_shear_correction == "balsara";
   cprm_.art_epsilon = scene_.art_epsilon;
   cprm_.art_exponent = scene_.art_exponent;
   cprm_.art_spacing = scene_.h / scene_.nph;
@@ -256,7 +257,7 @@ void Simulation::refresh_ghosts() {
   copy_real(aug_.x, ps_.x); copy_real(aug_.v, ps_.v); copy_real(aug_.rho, ps_.rho);
   copy_real(aug_.e, ps_.e); copy_real(aug_.S, ps_.S); copy_real(aug_.m, ps_.m);
   copy_real(aug_.spacing, ps_.spacing); copy_real(aug_.body, ps_.body);
-  copy_real(aug_.p, ps_.p); copy_real(aug_.cs, ps_.cs);
+  copy_real(aug_.p, ps_.p); copy_real(aug_.cs, ps_.cs); copy_real(aug_.failed, ps_.failed);
   const int ng = int(ghost_parent_.size());
 #pragma omp parallel for schedule(static)
   for (int g = 0; g < ng; ++g) {
@@ -282,7 +283,7 @@ void Simulation::refresh_ghosts() {
     // gained 9 % energy and chattered on and off the plane (tests/cases/wall_test.cpp).
     aug_.rho[k] = ps_.rho[i]; aug_.e[k] = ps_.e[i]; aug_.m[k] = ps_.m[i];
     aug_.spacing[k] = ps_.spacing[i]; aug_.body[k] = ps_.body[i];
-    aug_.p[k] = ps_.p[i]; aug_.cs[k] = ps_.cs[i];
+    aug_.p[k] = ps_.p[i]; aug_.cs[k] = ps_.cs[i]; aug_.failed[k] = ps_.failed[i];
   }
 }
 
@@ -410,9 +411,17 @@ void Simulation::apply_walls() {
 }
 
 void Simulation::apply_boundary_conditions() {
+  // A held particle (clamped or prescribed_velocity) keeps its velocity: the grip supplies the
+  // force −m a that cancels what the body and the contact exert on it, and so does work on the
+  // bodies at the rate −Σ m a·v (0 where clamped). Summed in the particles' order.
   const int n = int(ps_.size());
+  double power = 0.0;
   for (int i = 0; i < n; ++i)
-    if (ps_.fixed[i]) ps_.dv[i] = Vec2(0, 0);
+    if (ps_.fixed[i]) {
+      power -= ps_.m[i] * ps_.dv[i].dot(ps_.v[i]);
+      ps_.dv[i] = Vec2(0, 0);
+    }
+  grip_power_ = power;
 }
 
 StepLimit Simulation::choose_dt() const {
@@ -453,7 +462,7 @@ const StepLimit& Simulation::advance() {
     v_old_ = ps_.v;
     contact_force_old_ = contact_->force();
   }
-  const double power_old = contact_power_;
+  const double power_old = contact_power_, grip_power_old = grip_power_;
   double t0 = now();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
@@ -526,8 +535,7 @@ const StepLimit& Simulation::advance() {
             dep_[i] = dep;
             ef_[i] = ef;
           } else {
-            ps_.damage[i] += dep / ef;
-            if (ps_.damage[i] >= 1.0) ps_.failed[i] = 1;
+            add_damage(i, dep / ef);
           }
         }
         if (bm.jc_plastic_rate) ps_.plastic_rate[i] = dep / dt;
@@ -546,6 +554,7 @@ const StepLimit& Simulation::advance() {
     contact_power_ = contact_->damping_power();
     damped_energy_ += hdt * (power_old + contact_power_);
   }
+  grip_work_ += hdt * (grip_power_old + grip_power_);  // the trapezoid of the two evaluations
   ++step_;
   return limit_;
 }
@@ -581,8 +590,7 @@ void Simulation::apply_nonlocal_damage() {
                    nonlocal_targets_, dep_avg_);
   for (std::size_t k = 0; k < nonlocal_targets_.size(); ++k) {
     const int i = nonlocal_targets_[k];
-    ps_.damage[i] += dep_avg_[k] / ef_[i];
-    if (ps_.damage[i] >= 1.0) ps_.failed[i] = 1;
+    add_damage(i, dep_avg_[k] / ef_[i]);
   }
 }
 
@@ -649,8 +657,8 @@ Simulation::Escapees Simulation::escapees() const {
   const ParticleSet& ps = ghosts_ ? aug_ : ps_;  // positions as the list knows them
   const int n = int(ps_.size());
   const double rc2 = kernel_support(cprm_) * kernel_support(cprm_);
-  long iso = 0, fast = 0, total = 0;
-#pragma omp parallel for schedule(static) reduction(+ : iso, fast, total)
+  long iso = 0, fast = 0, total = 0, debris = 0;
+#pragma omp parallel for schedule(static) reduction(+ : iso, fast, total, debris)
   for (int i = 0; i < n; ++i) {
     bool alone = true;
     for (int k = nl.offset[i]; k < nl.offset[i + 1] && alone; ++k) {
@@ -659,10 +667,15 @@ Simulation::Escapees Simulation::escapees() const {
       if ((ps_.x[i] - ps_.x[j]).squaredNorm() < rc2) alone = false;
     }
     const bool quick = r.speed_limit > 0.0 && ps_.v[i].norm() > r.speed_limit;
+    if (ps_.failed[i]) {
+      debris += alone || quick;
+      continue;
+    }
     iso += alone;
     fast += quick;
     total += alone || quick;
   }
+  r.debris = debris;
   r.isolated = iso;
   r.fast = fast;
   r.total = total;
@@ -676,9 +689,12 @@ void Simulation::save_state(CheckpointData& ck) const {
   ck.put_value("sim.damped_energy", damped_energy_);
   ck.put_value("sim.plastic_work", plastic_work_);
   ck.put_value("sim.wall_energy", wall_energy_);
+  ck.put_value("sim.grip_work", grip_work_);
+  ck.put_value("sim.grip_power", grip_power_);
   if (contact_) {  // the contact work's tally and the forces of the state the step starts from
     ck.put_value("sim.contact_work", contact_work_);
     ck.put_value("sim.contact_power", contact_power_);
+    ck.put_value("sim.contact_spring_energy", contact_->spring_energy());
     ck.put_array("sim.contact_force", contact_->force());
     ck.put_value("sim.contact_stable_dt", contact_->stable_dt());
     ck.put_value("sim.contact_stable_dt_particle", std::int64_t(contact_->stable_dt_particle()));
@@ -705,6 +721,11 @@ void Simulation::restore_state(const CheckpointData& ck) {
   damped_energy_ = ck.get_value<double>("sim.damped_energy");
   plastic_work_ = ck.get_value<double>("sim.plastic_work");
   wall_energy_ = ck.get_value<double>("sim.wall_energy");
+  // The grips' work (added after the checkpoint format's first version: absent means none done).
+  grip_work_ = ck.has("sim.grip_work") ? ck.get_value<double>("sim.grip_work") : 0.0;
+  grip_power_ = ck.has("sim.grip_power") ? ck.get_value<double>("sim.grip_power") : 0.0;
+  if (!std::isfinite(grip_work_) || !std::isfinite(grip_power_))
+    throw CheckpointError("sim.grip_work / sim.grip_power: expected finite numbers");
   if (contact_) {
     contact_work_ = ck.get_value<double>("sim.contact_work");
     contact_power_ = ck.get_value<double>("sim.contact_power");
@@ -714,6 +735,10 @@ void Simulation::restore_state(const CheckpointData& ck) {
     if (!(sdt > 0.0) || sdp < -1 || sdp >= std::int64_t(n))
       throw CheckpointError("sim.contact_stable_dt: expected a positive step and a particle index");
     contact_->restore_stable_dt(sdt, int(sdp));
+    const double se = ck.has("sim.contact_spring_energy") ? ck.get_value<double>("sim.contact_spring_energy") : 0.0;
+    if (!std::isfinite(se) || se < 0.0)
+      throw CheckpointError("sim.contact_spring_energy: expected a finite energy >= 0");
+    contact_->restore_spring_energy(se);
   }
   ck.get_array("sim.x_at_build", x_at_build_, n);
   check_restored_state();
@@ -763,10 +788,14 @@ Energies Simulation::energies() const {
   en.kinetic = ke;
   en.internal = ie;
   en.shear_elastic = se;
-  if (contact_) en.contact = contact_work_ - damped_energy_;
+  if (contact_) {
+    en.contact = contact_->spring_energy();
+    en.contact_work = contact_work_;
+  }
   en.damped = damped_energy_;
   en.plastic = plastic_work_;
   en.wall = wall_energy_;
+  en.grip = grip_work_;
   return en;
 }
 

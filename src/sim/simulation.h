@@ -9,6 +9,7 @@
 // 1 ns step makes runs tens of thousands of steps long.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,16 +32,28 @@ struct StepLimit {
   int particle = -1;   // the particle that sets it
 };
 
+// The energy balance. Every term that can move energy in or out of the bodies has its own
+// figure, measured from what it is, not inferred from the balance:
+//   total = kinetic + internal + contact (springs) + damped + wall − grip,
+// constant but for the integrator's error and the energy a term creates: the contact's
+// `contact_created()` (its work on the bodies beyond what its springs hold and its dashpot took)
+// and a wall's (negative `wall`). So `total` − its initial value sees both (docs/stability.md,
+// "The energy balance").
 struct Energies {
   double kinetic = 0.0, internal = 0.0;
-  // The work the contact forces have taken from the bodies so far (tallied step by step, so the
-  // balance closes while pairs come and go) is contact + damped:
-  double contact = 0.0;  // what of it the rate term did not dissipate: held in the penalty springs
-  double damped = 0.0;   // dissipated by the contact's rate (dashpot) term so far
-  double wall = 0.0;     // kinetic energy taken by "projection" walls so far
+  double contact = 0.0;       // held in the penalty springs now (Contact::spring_energy)
+  double damped = 0.0;        // dissipated by the contact's rate (dashpot) term and friction so far
+  double contact_work = 0.0;  // the work the contact forces have taken from the bodies so far
+                              // (tallied step by step from the leapfrog's kicks, exactly)
+  double wall = 0.0;     // kinetic energy taken by "projection" walls so far (≥ 0; < 0: created)
+  double grip = 0.0;     // work the held particles' grips (prescribed_velocity) did on the bodies
   double plastic = 0.0;  // plastic work so far (part of `internal`)
   double shear_elastic = 0.0;  // Σ V S:S/(4G): recoverable deviatoric strain energy (part of `internal`)
-  double total() const { return kinetic + internal + contact + damped + wall; }
+  double total() const { return kinetic + internal + contact + damped + wall - grip; }
+  // The energy the contact has made (> 0) or lost without its dashpot (< 0), J.
+  double contact_created() const { return contact + damped - contact_work; }
+  // Energy created by the contact and the walls (their positive parts), J: what warns.
+  double created() const { return std::max(0.0, contact_created()) + std::max(0.0, -wall); }
 };
 
 struct Instability {
@@ -77,15 +90,19 @@ class Simulation {
   // First non-finite or runaway particle, if any.
   std::optional<Instability> check() const;
 
-  // Particles that have left their body (run health, docs/stability.md): `isolated` have no
-  // neighbour of their own body within the kernel's support, `fast` move faster than
-  // kFastFactor × the largest initial speed (0 if nothing moved at t = 0).
+  // Intact particles that have left their body (run health, docs/stability.md): `isolated` have
+  // no neighbour of their own body within the kernel's support, `fast` move faster than
+  // kFastFactor × the largest initial speed (0 if nothing moved at t = 0). Failed particles that
+  // do either are fracture debris, doing what debris does: counted apart (`debris`), not escapes.
   static constexpr double kFastFactor = 3.0;
   struct Escapees {
-    long isolated = 0, fast = 0, total = 0;  // total: isolated or fast (each counted once)
-    double speed_limit = 0.0;               // m/s
+    long isolated = 0, fast = 0, total = 0;  // intact only; total: isolated or fast (once each)
+    long debris = 0;                         // failed particles isolated or fast
+    double speed_limit = 0.0;                // m/s
   };
   Escapees escapees() const;
+  // Particles held by a boundary condition (clamped or prescribed_velocity).
+  std::size_t held_particles() const { return std::size_t(std::count(ps_.fixed.begin(), ps_.fixed.end(), 1)); }
   // Ghost (mirror) particles of the walls at the last evaluation.
   std::size_t ghost_particles() const { return ghost_parent_.size(); }
 
@@ -163,6 +180,8 @@ class Simulation {
   mutable long fixed_dt_over_contact_ = 0;  // steps whose fixed dt exceeded Contact::stable_dt
   double plastic_work_ = 0.0;
   double wall_energy_ = 0.0;
+  double grip_work_ = 0.0;   // Σ over steps of the grips' work on the bodies, J
+  double grip_power_ = 0.0;  // the grips' power at the last evaluation, W
   bool any_jc_ = false;
   long eos_beyond_ = 0;  // particles past the EOS's valid range at the last material update
   // Mirror walls: ghost particles (in `aug_`, after the real ones) and their list.
@@ -186,6 +205,12 @@ class Simulation {
   std::vector<unsigned char> intact_;
   CellList nonlocal_cells_;
   void apply_nonlocal_damage();
+  // D += dD, bounded at 1: a particle fails at D = 1 and stays failed (its D no longer grows, so
+  // a failure strain near its floor cannot drive D to 1e9 and the colour bar with it).
+  void add_damage(int i, double dD) {
+    ps_.damage[i] = std::min(1.0, ps_.damage[i] + dD);
+    if (ps_.damage[i] >= 1.0) ps_.failed[i] = 1;
+  }
 };
 
 }  // namespace csph

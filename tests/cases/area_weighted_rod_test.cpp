@@ -66,7 +66,7 @@ TEST_CASE("rod impact, CSPH, area-weighted cubic spline at CI size: conservation
 }
 
 TEST_CASE("rod impact, CSPH, area-weighted cubic spline at CI size: contact time, force and stress",
-          "[case][rod][area][!mayfail]") {
+          "[long][known_gap][rod][area][!mayfail]") {
   // Known gap at h = 0.2 mm (5 h across the radius), measured: contact 9.17 µs (+12.6 %), mean
   // force 1062 N (−12.4 %), σzz at left_mid −412 MPa (+6.7 %) with the free-surface hoop factor
   // of issue 11 (continuum_area.cpp); before it 8.86 µs (+8.9 %), 1099 N (−9.3 %), −422 MPa

@@ -155,7 +155,7 @@ TEST_CASE("signed gap: the rods at ±1000 m/s (Wendland C2) hold through the 40 
   check_holds(run_case(rods(1000.0, "wendland_c2", 3e-6), "signed_rods_1000_w"), "±1000 m/s, Wendland C2");
 }
 
-TEST_CASE("signed gap: the rods at ±1000 m/s (Wendland C2), the whole contact", "[long][contact][!mayfail]") {
+TEST_CASE("signed gap: the rods at ±1000 m/s (Wendland C2), the whole contact", "[long][known_gap][contact][!mayfail]") {
   // Known gap, measured at h = 0.2 mm to 20 µs: through the shock (3 µs) 0.39–0.41 spacings, then
   // 0.50–0.55 from 4 µs and 0.77 at 7.3 µs (r = 0.2 mm), just before the rods separate at 7.5 µs;
   // no particle escapes, energy error 5.3e-3. The cause is not established (the release: the
@@ -164,7 +164,7 @@ TEST_CASE("signed gap: the rods at ±1000 m/s (Wendland C2), the whole contact",
   check_holds(run_case(rods(1000.0, "wendland_c2", 2e-5), "signed_rods_1000_w_long"), "±1000 m/s, 20 µs");
 }
 
-TEST_CASE("signed gap: the rods at ±1000 m/s with the ring kernel", "[long][contact][!mayfail]") {
+TEST_CASE("signed gap: the rods at ±1000 m/s with the ring kernel", "[long][known_gap][contact][!mayfail]") {
   // Known gap, measured at h = 0.2 mm, 3 µs: completes (energy error 3.1e-4) with the faces at
   // 0.5–0.75 spacings most of the time, and past one spacing from 2.69 µs on the axis itself
   // (r = 0.007 mm, 3.75 spacings: the measure's ceiling), 2 particles escaped. The ring kernel's

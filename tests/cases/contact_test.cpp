@@ -185,6 +185,7 @@ namespace {
 
 struct SlideWork {
   double t_touch, force, slid, springs, damped;
+  double created;  // Energies::contact_created(): the springs' energy measured from the springs
 };
 
 // An elastic slider (8 × 4 mm, plane strain) driven along an elastic base at 200 m/s and pressed
@@ -212,8 +213,8 @@ SlideWork pressed_slide(const std::string& formulation) {
     if (t_touch < 0 && sim.contact()->active_pairs() > 0) t_touch = sim.time();
   }
   const Energies en = sim.energies();
-  return {t_touch, std::abs(sim.contact()->axial_force_on(1)), 200.0 * (sim.time() - t_touch), en.contact,
-          en.damped};
+  return {t_touch, std::abs(sim.contact()->axial_force_on(1)), 200.0 * (sim.time() - t_touch),
+          en.contact_work - en.damped, en.damped, en.contact_created()};
 }
 
 void check_slide(const SlideWork& r) {
@@ -228,7 +229,7 @@ void check_slide(const SlideWork& r) {
 
 }  // namespace
 
-TEST_CASE("a pressed frictionless slide: the contact gives the bodies no energy", "[case][contact][!mayfail]") {
+TEST_CASE("a pressed frictionless slide: the contact gives the bodies no energy", "[long][known_gap][contact][!mayfail]") {
   // Known gap of the signed gap (docs/stability.md, "A pressed slide creates energy"). Measured:
   // −10.0 J (the springs −56.1 J, the rate term +46.1 J): the contact gives the bodies energy as
   // they slide, like a friction coefficient of −6e-4 (the springs alone −3e-3). In the
@@ -245,5 +246,11 @@ TEST_CASE("colour potential: a pressed frictionless slide gives the bodies no en
   // contact takes energy, as it must. (The faces touch at 15.0 µs, not 10.0 µs: the colour of
   // the base's lattice at its top row's half spacing reads the faces 5 µm apart; the normal force
   // at the end is then 3.3 MN/m, 3.0 mm slid.)
-  check_slide(pressed_slide("colour_potential"));
+  const SlideWork r = pressed_slide("colour_potential");
+  check_slide(r);
+  // The energy balance sees the same: what the contact created beyond its springs' own energy
+  // (U = Σ ½ (K/2) δ² A/d0, 0.65 J at the end) and its dashpot is at most the tolerance above
+  // (1e-4 of force × slide). Measured −0.45 J (the springs' K = ρc² and volumes move); the
+  // signed gap on the same slide +57.3 J (tests/cli: it warns).
+  CHECK(r.created < 1e-4 * r.force * r.slid);
 }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -336,4 +337,27 @@ TEST_CASE("fracture.debris_min_density holds a failed particle's density up, and
   // the floor adds no force: debris in tension has none, so every particle keeps its velocity
   CHECK(low.worst_v < 1e-9);
   CHECK(high.worst_v < 1e-9);
+}
+
+TEST_CASE("damage is bounded at 1: a failure strain at its floor fails a particle, D stays 1", "[case][damage]") {
+  // tests/cli/scenes/pulled_bar.json (grips at ±5 m/s, 4 µs) with a law whose failure strain is
+  // never positive (D1 + D2 = −0.1, D3 = 0): ε_f is floored at 1e-12, so a particle's first
+  // plastic step adds Δε̄p/1e-12 to D. Before D was bounded that drove max_damage to 1e9 (the
+  // sphere on Al 6061-T6 of issue 33: 5.0e9, and the damage colour bar with it). D = 1 exactly
+  // for a failed particle, and no D above it (the bound is min(1, D + ΔD): exact).
+  std::ifstream in(std::string(CSPH_SOURCE_DIR) + "/tests/cli/scenes/pulled_bar.json");
+  json sc = json::parse(in);
+  sc["materials"]["steel"]["fracture"] = {{"type", "johnson_cook"}, {"D1", -0.5}, {"D2", 0.4}, {"D3", 0.0}};
+  const SceneDesc desc = parse_scene(sc, "pulled_bar.json");
+  REQUIRE(desc.input_warnings.size() == 1);  // and the input says so
+  Simulation sim(desc);
+  while (sim.time() < desc.end_s * (1 - 1e-12)) sim.advance();
+  const auto& ps = sim.particles();
+  const long failed = std::count(ps.failed.begin(), ps.failed.end(), 1);
+  const double dmax = *std::max_element(ps.damage.begin(), ps.damage.end());
+  INFO(failed << " failed, max D " << dmax);
+  REQUIRE(failed > 0);
+  CHECK(dmax == 1.0);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.failed[i]) CHECK(ps.damage[i] == 1.0);
 }

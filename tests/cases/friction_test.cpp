@@ -188,7 +188,7 @@ TEST_CASE("friction: sticking, the particles on the wall stop slipping", "[case]
 }
 
 TEST_CASE("friction: sticking against rigid-disc theory (v_t -> 2/3 v_t, the slip stops)",
-          "[case][friction][!mayfail]") {
+          "[long][known_gap][friction][!mayfail]") {
   // Rigid-disc theory: J_t = m v_t/3, v_t' = (2/3)v_t, the contact point's final slip 0; ±5 %
   // of v_t. Known gap, measured at h = 0.2 mm: v_t' = 4.08 m/s (−39 %), final slip −7.36 m/s:
   // the slip reverses, a tangential restitution β = −s'/s ≈ 0.74 (0.70 at h = 0.1 mm; 0.74 at
@@ -329,7 +329,7 @@ TEST_CASE("friction between bodies: a disc striking a block obliquely, sliding",
   check_block_friction("signed_gap");
 }
 
-TEST_CASE("friction between bodies under the paper's formulation", "[case][friction][!mayfail]") {
+TEST_CASE("friction between bodies under the paper's formulation", "[long][known_gap][friction][!mayfail]") {
   // Known gap, measured: friction's share 0.656 against μ|Δv_n| = 1.232 (−47 %). The paper's
   // penalty is about a twentieth as stiff as the material (docs/accuracy.md, Hertz), so the
   // pairs overlap deeply, their normal force over the rate coefficient, F_n/c = ṗ + E*p/(Z*d0),

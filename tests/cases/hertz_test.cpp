@@ -94,7 +94,7 @@ TEST_CASE("Hertz spheres, layer penalty, h = 0.4 mm: contact time and peak force
 }
 
 // The paper's penalty at the same resolution: measured 28.39 µs (+47 %), 2803 N (−28 %).
-TEST_CASE("Hertz spheres, paper penalty, h = 0.4 mm", "[case][contact][!mayfail]") {
+TEST_CASE("Hertz spheres, paper penalty, h = 0.4 mm", "[long][known_gap][contact][!mayfail]") {
   check_hertz(run_hertz(4e-4, "paper", 4e-5, "hertz_paper_coarse"), Hertz{});
 }
 
@@ -105,7 +105,7 @@ TEST_CASE("Hertz spheres, layer penalty, h = 0.1 mm", "[long][contact]") {
 
 // The paper's penalty at h = 0.1 mm: measured 22.25 µs (+15 %), 3605 N (−7.7 %): the contact
 // time misses 5 % (first-order convergence from +47 % at 0.4 mm; 5 % would take h ≈ 0.03 mm).
-TEST_CASE("Hertz spheres, paper penalty, h = 0.1 mm", "[long][contact][!mayfail]") {
+TEST_CASE("Hertz spheres, paper penalty, h = 0.1 mm", "[long][known_gap][contact][!mayfail]") {
   check_hertz(run_hertz(1e-4, "paper", 3.2e-5, "hertz_paper_fine"), Hertz{});
 }
 

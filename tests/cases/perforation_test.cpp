@@ -231,7 +231,7 @@ TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt
 }
 
 TEST_CASE("perforation, the signed gap: the ballistic limit and a residual velocity of the blunt projectile",
-          "[long][perforation][!mayfail]") {
+          "[long][known_gap][perforation][!mayfail]") {
   // The test above with contact.formulation "signed_gap", the scene's contact until the colour
   // potential: it gave the bodies 229 J at 200 m/s (5.8 % of the impact's energy), the colour
   // potential +1.5 J (docs/stability.md, "A contact that cannot make energy"). Known gap,
@@ -249,7 +249,7 @@ TEST_CASE("perforation, the signed gap: the ballistic limit and a residual veloc
 }
 
 TEST_CASE("perforation, the paper's plain sums: the ballistic limit of the blunt projectile on 12 mm Weldox 460 E",
-          "[long][perforation][!mayfail]") {
+          "[long][known_gap][perforation][!mayfail]") {
   // Known gap: the same checks with the paper's plain kernel sums (kernel.gradient_correction
   // "none") at the scene's h = 0.6 mm, six speeds: the particles' strain rates read low at the
   // plate's faces and the plastic strain lags the deformation (15 % in the tensile bar,

@@ -124,7 +124,7 @@ TEST_CASE("flyer-plate references from the jump conditions", "[unit][plasticity]
 }
 
 TEST_CASE("flyer-plate impact in uniaxial strain, probe on the axis (issue 5)",
-          "[case][plasticity][!mayfail]") {
+          "[long][known_gap][plasticity][!mayfail]") {
   // Known gap, measured with the paper's 2h cut-off: precursor and plateau far low on the axis
   // (plateau ≈ 1.7 GPa; 2.6 GPa with a 3h cut-off). The ring sums of the first rows do not balance
   // a uniform stress (tests/unit/operators_test.cpp: 3 % of P/(ρ d0)), so the axis rows gain a
@@ -133,7 +133,7 @@ TEST_CASE("flyer-plate impact in uniaxial strain, probe on the axis (issue 5)",
 }
 
 TEST_CASE("flyer-plate impact in uniaxial strain, probe on the axis, with the axis correction",
-          "[case][plasticity][!mayfail]") {
+          "[long][known_gap][plasticity][!mayfail]") {
   // kernel.axis_correction = "uniform_stress" (the remedy docs/accuracy.md planned for the gap
   // above): the axis rows balance a uniform stress, so the uniaxial state should hold on the
   // axis as it does 1 mm off it. Measured (3h cut-off): precursor 0.785 GPa (−2.4 %), plateau

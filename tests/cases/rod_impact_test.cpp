@@ -70,7 +70,7 @@ void check_conservation(const test::Series& r) {
 }  // namespace
 
 TEST_CASE("rod impact, RSPH, paper's method at CI resolution: mid-rod wave against 1D theory",
-          "[case][rod][!mayfail]") {
+          "[long][known_gap][rod][!mayfail]") {
   // Known gap, measured at h = 0.2 mm: σzz −427 MPa (+10.6 %), v after reflection −7.2 m/s.
   const Theory th;
   const auto r = test::run(rod("rsph", 2e-4, 8e-9, 2.0, "none", 8.5e-6));
@@ -136,7 +136,7 @@ void check_contact_phase(const test::Series& r, const Theory& th) {
 }  // namespace
 
 TEST_CASE("rod impact, CSPH, paper's method: contact time and force against 1D theory",
-          "[case][rod][contact][!mayfail]") {
+          "[long][known_gap][rod][contact][!mayfail]") {
   // Known gap, measured at h = 0.2 mm: contact 9.87 µs (+21 %), mean force 1000 N (−17 %):
   // the slow wave of the 2h cut-off (see top of file).
   const auto r = test::run(rod("csph", 2e-4, 8e-9, 2.0, "none", 1.2e-5));
@@ -144,7 +144,7 @@ TEST_CASE("rod impact, CSPH, paper's method: contact time and force against 1D t
 }
 
 TEST_CASE("rod impact, CSPH, improved kernel at paper resolution: contact time and force",
-          "[case][rod][contact][!mayfail]") {
+          "[long][known_gap][rod][contact][!mayfail]") {
   // Known gap, measured at h = 0.1 mm, 3h, normalized: contact 8.65 µs (+6 %), mean force
   // 1128 N (−7 %). The remaining error is the free-surface deficiency of the momentum sums,
   // which no conservative correction removes; it halves with each halving of h.

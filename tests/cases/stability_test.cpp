@@ -241,7 +241,7 @@ TEST_CASE("the paper's rods at ±1000 m/s welded (RSPH) run 20 µs with every fi
 }
 
 TEST_CASE("the paper's rods at ±1000 m/s with CSPH contact run 20 µs with every field finite",
-          "[long][stability][!mayfail]") {
+          "[long][known_gap][stability][!mayfail]") {
   // Known gap, measured at h = 0.2 mm, CFL 0.3: the penalty contact does not hold a 2,000 m/s
   // closing speed. The interfaces interpenetrate from 0.2 µs (left rod's face at z = +52 µm,
   // the right's at −52 µm; by 0.3 µs the overlap exceeds a spacing), particles of one rod are

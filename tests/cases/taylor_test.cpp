@@ -159,7 +159,7 @@ TEST_CASE("Taylor impact: plastic heating is the Taylor-Quinney share of the pla
   CHECK(tmax < bm.jc.T_melt);
 }
 
-TEST_CASE("Taylor impact: final length and foot radius against experiment", "[long][taylor][!mayfail]") {
+TEST_CASE("Taylor impact: final length and foot radius against experiment", "[long][known_gap][taylor][!mayfail]") {
   // The scenes' checks (configs/taylor_*.json, tolerances justified in docs/accuracy.md: final
   // length ±3 %, foot radius ±7 %) at the configs' resolution, h = 0.2 mm, with the configs'
   // kernel. Known gap, measured: see docs/accuracy.md, Taylor impacts.

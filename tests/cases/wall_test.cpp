@@ -215,7 +215,7 @@ TEST_CASE("rigid wall: a rod on an anvil is the mirror half of the symmetric two
 }
 
 TEST_CASE("rigid wall: contact time and wall stress of a rod on an anvil against 1D theory",
-          "[case][wall][!mayfail]") {
+          "[long][known_gap][wall][!mayfail]") {
   // The rod test's tolerances (issue 2: stress ±5 %, contact time ±3 %, velocity ±3 %) with
   // the improved kernel (3h cut-off, normalized gradient) at h = 0.2 mm. Known gap, measured:
   // contact 8.71 µs (+7.0 %), mean wall stress 352 MPa (−8.8 %), σzz mid-rod −405.3 MPa

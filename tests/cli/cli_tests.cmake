@@ -75,6 +75,60 @@ check_refused(huge ${WORK}/huge.json "expected a scene file of at most 16 MiB" "
 file(REMOVE ${WORK}/huge.json)
 math(EXPR count "${count} + 2")
 
+# A tensile test through `csph run` (tests/cli/scenes/pulled_bar.json: prescribed_velocity grips
+# at ±5 m/s on a bar at rest): it completes with its energy balance closed, the grips' work
+# counted (before energy.grip_work_J it stopped "unstable" at 1 µs, "total energy changed by
+# 787 %"). Tolerance: 1 % at every history row, the bound a stable run keeps (docs/stability.md;
+# measured 2.3e-4 at most, 4e-6 at the end); the grips must have put in more than the initial
+# energy (measured 46 times it), or the test would not test their term.
+set(pb ${WORK}/pulled_bar)
+execute_process(COMMAND ${CSPH} run ${SRC}/tests/cli/scenes/pulled_bar.json --out ${pb} --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(EXISTS ${pb}/summary.json)
+  file(READ ${pb}/summary.json summary)
+  string(JSON pb_status GET "${summary}" status)
+  string(JSON pb_err GET "${summary}" energy max_relative_error)
+  string(JSON pb_grip GET "${summary}" energy grip_work_J)
+  string(JSON pb_e0 GET "${summary}" energy initial_J)
+  if(NOT rc EQUAL 0 OR NOT pb_status STREQUAL "completed" OR pb_err GREATER_EQUAL 0.01 OR
+     NOT pb_grip GREATER pb_e0)
+    message(SEND_ERROR "pulled bar: expected a completed run with its energy closed to 1 % and the grips' work "
+                       "above the initial energy, got rc ${rc}, status ${pb_status}, max_relative_error ${pb_err}, "
+                       "grip work ${pb_grip} J, initial ${pb_e0} J: ${err}")
+  else()
+    message(STATUS "ok   pulled bar: energy error ${pb_err} at most, grips' work ${pb_grip} J (initial ${pb_e0} J)")
+  endif()
+else()
+  message(SEND_ERROR "pulled bar: no summary.json (${rc}): ${err}")
+endif()
+
+# A contact that creates energy warns and counts (tests/cli/scenes/pressed_slide.json: the
+# signed gap under a pressed frictionless slide). The springs' energy is measured from the
+# springs, so what the contact gave the bodies beyond them and its dashpot shows: measured
+# 57.3 J created, 1.14 % of the initial energy, relative_error 1.17 % (it read 1e-4 when the
+# springs' energy was inferred from the balance). The colour potential on the same slide:
+# -0.45 J (tests/cases/contact_test.cpp). Checked: the warning names the formulation, and the
+# created share past 1 % is in relative_error.
+set(sl ${WORK}/pressed_slide)
+execute_process(COMMAND ${CSPH} run ${SRC}/tests/cli/scenes/pressed_slide.json --out ${sl} --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(EXISTS ${sl}/summary.json)
+  file(READ ${sl}/summary.json summary)
+  string(JSON sl_created GET "${summary}" energy created_relative)
+  string(JSON sl_err GET "${summary}" energy relative_error)
+  string(FIND "${err}" "the contact created energy" wpos)
+  string(FIND "${err}" "contact.formulation \"signed_gap\"" fpos)
+  if(NOT rc EQUAL 0 OR wpos EQUAL -1 OR fpos EQUAL -1 OR NOT sl_created GREATER 0.01 OR sl_err LESS sl_created)
+    message(SEND_ERROR "pressed slide: expected a warning of the energy the contact created, naming "
+                       "\"signed_gap\", and relative_error to count it; got rc ${rc}, created ${sl_created}, "
+                       "relative_error ${sl_err}: ${err}")
+  else()
+    message(STATUS "ok   pressed slide: created ${sl_created} of the initial energy, relative_error ${sl_err}")
+  endif()
+else()
+  message(SEND_ERROR "pressed slide: no summary.json (${rc}): ${err}")
+endif()
+
 # Restart: a directory without checkpoints, and --set of a key a restart may not change.
 set(rdir ${WORK}/restart_src)
 execute_process(COMMAND ${CSPH} run ${SRC}/configs/rod_impact.json --out ${rdir} --quiet

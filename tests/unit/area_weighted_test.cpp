@@ -196,7 +196,7 @@ TEST_CASE("area-weighted: pressure gradients beyond 2h of the axis", "[unit][are
 }
 
 TEST_CASE("area-weighted: pressure gradients within 2h of the axis, to the ring kernel's 5 %",
-          "[unit][area][!mayfail]") {
+          "[long][known_gap][area][!mayfail]") {
   // Known gap, measured on the first five rows: axial 38 %, radial 116 % of the gradient one h
   // out. The ring kernel on the same lattice (converged 4h cut-off): 3.0 % and 1.9 %.
   // Axial: the axial momentum takes no images (they would break its pairwise antisymmetry), so

@@ -68,7 +68,7 @@ TEST_CASE("velocity gradient of U^r = λr, the paper's sums, converged kernel", 
 }
 
 TEST_CASE("velocity gradient of U^r = λr on every row to 1e-3 (method.md), paper's sums",
-          "[unit][operators][!mayfail]") {
+          "[long][known_gap][operators][!mayfail]") {
   // Known gap: method.md expects 4 digits on every row, axis included; the plain ring sums give
   // 2.5 % at r = 1.5 d0 (NPH 1.65). kernel.gradient_correction = "normalized" closes it (below).
   const ExpansionErrors e = radial_expansion(4.0, false);

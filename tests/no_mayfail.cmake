@@ -1,0 +1,23 @@
+# The default suite holds no test that cannot fail: a [!mayfail] (or [!shouldfail]) test outside
+# [long] is an error. Known gaps are [long][known_gap][!mayfail] (docs/known_gaps.md).
+# Run by ctest as: cmake -DBINARIES="a;b" -P no_mayfail.cmake
+set(bad "")
+foreach(bin ${BINARIES})
+  execute_process(COMMAND ${bin} "~[long]" --list-tags RESULT_VARIABLE rc OUTPUT_VARIABLE tags)
+  foreach(tag "[!mayfail]" "[!shouldfail]")
+    string(FIND "${tags}" "${tag}" pos)
+    if(NOT pos EQUAL -1)
+      execute_process(COMMAND ${bin} "~[long]${tag}" --list-test-names-only OUTPUT_VARIABLE names)
+      string(APPEND bad "${bin}: ${tag} in the default suite:\n${names}\n")
+    endif()
+  endforeach()
+  execute_process(COMMAND ${bin} "[known_gap]~[long]" --list-test-names-only OUTPUT_VARIABLE names)
+  string(STRIP "${names}" names)
+  if(NOT names STREQUAL "")
+    string(APPEND bad "${bin}: [known_gap] tests outside [long]:\n${names}\n")
+  endif()
+endforeach()
+if(NOT bad STREQUAL "")
+  message(FATAL_ERROR "${bad}")
+endif()
+message(STATUS "no [!mayfail] in the default suite of ${BINARIES}")
