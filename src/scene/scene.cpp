@@ -290,11 +290,81 @@ CheckDesc parse_check(const JsonNode& n, const SceneDesc& sc) {
 
 }  // namespace
 
-SceneDesc parse_scene(const json& doc, const std::string& file) {
+// Numerical presets (docs/scene.md, "Presets"; docs/accuracy.md, the validation matrix): every
+// numerical option at once — kernel, cut-off, gradient and axis corrections, viscosity and its
+// switches, contact formulation, CFL — and none of the physics (materials, bodies, contact
+// method, friction). A key the scene gives wins over its preset's.
+const std::vector<std::string>& preset_names() {
+  static const std::vector<std::string> names{"paper", "accurate", "fast"};
+  return names;
+}
+
+json preset_options(const std::string& preset, bool axisymmetric) {
+  if (preset == "paper")  // Seo, Min & Lee (2008): the ring kernel cut at 2h (plane strain: the
+                          // cubic spline), plain sums, α = β = 1 everywhere, the paper's penalty
+    return {{"kernel", {{"type", axisymmetric ? "gaussian_ring" : "cubic_spline"}, {"cutoff", 2.0},
+                        {"gradient_correction", "none"}, {"axis_correction", "none"}}},
+            {"viscosity", {{"alpha", 1.0}, {"beta", 1.0}, {"shear_correction", "none"},
+                           {"failed_shear_correction", "none"}}},
+            {"contact", {{"formulation", "paper"}}},
+            {"time", {{"cfl", 0.3}}}};
+  if (preset == "accurate")  // Wendland C2 with the normalized gradient (area-weighted in
+                             // axisymmetry), no viscous shear in failed material, the signed gap
+    return {{"kernel", {{"type", "wendland_c2"}, {"gradient_correction", "normalized"}, {"axis_correction", "none"}}},
+            {"viscosity", {{"alpha", 1.0}, {"beta", 1.0}, {"shear_correction", "none"},
+                           {"failed_shear_correction", "balsara"}}},
+            {"contact", {{"formulation", "signed_gap"}}},
+            {"time", {{"cfl", 0.3}}}};
+  // "fast": the cubic spline with plain sums at twice the paper's CFL factor
+  return {{"kernel", {{"type", "cubic_spline"}, {"gradient_correction", "none"}, {"axis_correction", "none"}}},
+          {"viscosity", {{"alpha", 1.0}, {"beta", 1.0}, {"shear_correction", "none"},
+                         {"failed_shear_correction", "balsara"}}},
+          {"contact", {{"formulation", "signed_gap"}}},
+          {"time", {{"cfl", 0.6}}}};
+}
+
+namespace {
+
+// The scene with its preset's options filled in where it gives none. time.cfl only without a
+// fixed time.dt_s; the kernel's cut-off only for the ring kernel.
+json with_preset(const json& doc, const std::string& file) {
+  if (!doc.is_object()) return doc;
+  std::string preset = kDefaultPreset;
+  if (doc.contains("preset")) {
+    const json& p = doc["preset"];
+    const auto& names = preset_names();
+    if (!p.is_string() || std::find(names.begin(), names.end(), p.get<std::string>()) == names.end())
+      throw SceneError(file + ": preset: expected one of \"paper\", \"accurate\", \"fast\", got " + p.dump());
+    preset = p.get<std::string>();
+  }
+  const bool axi = !doc.contains("geometry") || doc["geometry"] == "axisymmetric";
+  json out = doc;
+  out["preset"] = preset;
+  const json opts = preset_options(preset, axi);
+  for (const auto& [block, keys] : opts.items()) {
+    if (out.contains(block) && !out[block].is_object()) continue;  // the reader refuses it
+    if (block == "time" && !out.contains(block)) continue;          // required: the reader names it
+    json& dst = out[block];
+    if (dst.is_null()) dst = json::object();
+    for (const auto& [key, value] : keys.items()) {
+      if (dst.contains(key)) continue;
+      if (block == "time" && key == "cfl" && dst.contains("dt_s") && !dst["dt_s"].is_null()) continue;
+      if (block == "kernel" && key == "cutoff" && !(dst.contains("type") && dst["type"] == "gaussian_ring")) continue;
+      dst[key] = value;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+SceneDesc parse_scene(const json& doc_in, const std::string& file) {
+  const json doc = with_preset(doc_in, file);
   JsonReader reader(doc, file);
   JsonNode root = reader.root();
   SceneDesc sc;
   sc.file = file;
+  sc.preset = root.string("preset", kDefaultPreset);
   sc.name = root.string("name", std::filesystem::path(file).stem().string());
   sc.description = root.string("description", "");
   const std::string geo = root.string("geometry", "axisymmetric", {"axisymmetric", "plane_strain"});

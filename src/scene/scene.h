@@ -169,8 +169,12 @@ struct OutputDesc {
   long checkpoint_every_steps = 0;
 };
 
+// The preset a scene without a "preset" key runs (docs/accuracy.md, the validation matrix).
+inline constexpr const char* kDefaultPreset = "paper";
+
 struct SceneDesc {
   std::string file;  // path it was read from (for messages)
+  std::string preset;  // the numerical preset its defaults came from (preset_options)
   std::string name;
   std::string description;
   Geometry geometry = Geometry::axisymmetric;
@@ -224,6 +228,11 @@ struct SceneDesc {
 
   double spacing() const { return h / nph; }
 };
+
+// The numerical presets ("paper", "accurate", "fast") and the options each sets, as scene JSON
+// (kernel, viscosity, contact.formulation, time.cfl) for the given geometry.
+const std::vector<std::string>& preset_names();
+nlohmann::json preset_options(const std::string& preset, bool axisymmetric);
 
 // Reads and validates a scene file; `overrides` are "--set key.path=JSON" assignments.
 // Throws SceneError with a message naming the file, the key and what was expected.

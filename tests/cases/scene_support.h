@@ -33,6 +33,17 @@ inline nlohmann::json body(const std::string& name, const nlohmann::json& shape,
   return {{"name", name}, {"material", "steel"}, {"shape", shape}, {"velocity", {vx, vy}}};
 }
 
-inline SceneDesc scene(const nlohmann::json& j) { return parse_scene(j, "inline-scene.json"); }
+// The numerics the inline scenes' figures were measured with, unless a test sets its own: the
+// "paper" preset (ring kernel at 2h or the cubic spline, plain sums, α = β = 1) with the signed
+// gap, the contact formulation that was the scene default before presets.
+inline nlohmann::json measured_numerics(nlohmann::json j) {
+  if (!j.contains("preset")) j["preset"] = "paper";
+  if (j["preset"] == "paper" && (!j.contains("contact") || j["contact"].is_object()) &&
+      !j["contact"].contains("formulation"))
+    j["contact"]["formulation"] = "signed_gap";
+  return j;
+}
+
+inline SceneDesc scene(const nlohmann::json& j) { return parse_scene(measured_numerics(j), "inline-scene.json"); }
 
 }  // namespace csph::test
