@@ -321,6 +321,9 @@ void add_plot(CLI::App& app) {
   auto* fit_a = cmd->add_option("--fit-a", st->fit_a, "With --fit recht_ipson: fix a (m_p/(m_p + m_plug)); "
                                                       "default free")
                     ->type_name("A");
+  auto* keep_unhealthy = cmd->add_flag("--keep-unhealthy", st->options.keep_unhealthy,
+                                       "With --fit: fit runs whose study.csv health is \"fail: ...\" too (warned of "
+                                       "on stderr); without it the fit refuses them, naming each");
   cmd->add_option("-o,--out", st->options.out,
                   "Figure to write (default FIRST_DIR/plot_<first column>.png, with --profile-at "
                   "FIRST_DIR/profile_<field>_<T>us.png, with --study DIR/plot_<column>.png)")
@@ -376,7 +379,11 @@ void add_plot(CLI::App& app) {
           "and the bracket's midpoint and half-width, and with --csv writes "
           "a,p,v_bl,rms,runs,perforated,search_lo,search_hi,a_free,p_free,midpoint,half_width (SI units). "
           "The fit needs impact speeds >= 0 (the norm, or a positive component) and residual speeds along the "
-          "impact (--negate-y turns a final velocity along -z into one).\n") +
+          "impact (--negate-y turns a final velocity along -z into one). It refuses a study whose fitted runs "
+          "include one whose health column (csph study: escaped particles, overlap past one spacing, energy "
+          "error or created energy past 1 %) starts with \"fail\", naming the run, its impact speed and the "
+          "reasons, unless --keep-unhealthy (then it warns on stderr and fits); a study.csv without a health "
+          "column is fitted as it is.\n") +
       kFieldHelp +
       "\nExamples:\n"
       "  csph plot runs/rod_impact --y probe.left_mid.vz_mps --y probe.right_mid.vz_mps --theory rod1d\n"
@@ -386,7 +393,8 @@ void add_plot(CLI::App& app) {
       "fig9.csv\n"
       "  csph plot --study runs/plate --x bodies.0.velocity --y residual.value --fit recht_ipson "
       "--measured tests.csv --out vr.pdf");
-  cmd->callback([st, xopt, at, near, all, along, csv, study, measured, measured_label, fit, fit_p, fit_a, negate, legend] {
+  cmd->callback([st, xopt, at, near, all, along, csv, study, measured, measured_label, fit, fit_p, fit_a, negate, legend,
+                 keep_unhealthy] {
     guarded("plot", [&] {
       PlotOptions o = st->options;
       std::tie(o.width, o.height) = parse_size(st->size);
@@ -408,7 +416,7 @@ void add_plot(CLI::App& app) {
         plot_study_column(o);
         return;
       }
-      for (const auto* opt : {measured, measured_label, fit, fit_p, fit_a, negate})
+      for (const auto* opt : {measured, measured_label, fit, fit_p, fit_a, negate, keep_unhealthy})
         if (opt->count()) throw std::runtime_error(opt->get_name() + " applies to study plots: give --study DIR with it");
       if (o.dirs.empty()) throw std::runtime_error("give the run directories DIR… (or --study DIR)");
       if (at->count()) {

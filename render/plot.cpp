@@ -1033,8 +1033,8 @@ StudyFigure plot_study_column(const PlotOptions& o) {
   if (!o.theory.empty()) throw std::runtime_error("--theory applies to history plots, not to --study");
   if (!o.fit.empty() && o.fit != "recht_ipson")
     throw std::runtime_error("unknown --fit '" + o.fit + "' (known: recht_ipson)");
-  if (o.fit.empty() && (o.fit_p || o.fit_a || !o.csv.empty()))
-    throw std::runtime_error(std::string(o.fit_p ? "--fit-p" : o.fit_a ? "--fit-a" : "--csv") +
+  if (o.fit.empty() && (o.fit_p || o.fit_a || !o.csv.empty() || o.keep_unhealthy))
+    throw std::runtime_error(std::string(o.fit_p ? "--fit-p" : o.fit_a ? "--fit-a" : !o.csv.empty() ? "--csv" : "--keep-unhealthy") +
                              " with --study applies to a fit: give --fit recht_ipson with it");
   const std::string csv_path = (fs::path(o.study) / "study.csv").string();
   if (!fs::exists(csv_path))
@@ -1046,10 +1046,14 @@ StudyFigure plot_study_column(const PlotOptions& o) {
   if (t.column(ycol) < 0)
     throw std::runtime_error("--y " + ycol + ": no such column in " + csv_path + " (columns: " + study_columns(t) + ")");
   const long xi = t.column(key.column), yi = t.column(ycol), si = t.column("status"), ri = t.column("run");
+  // The run-health verdict of each row (run/study_health.h). A study.csv written before csph
+  // study had the column has none: its runs are taken as they are, as before.
+  const long hi = t.column("health");
 
   // The points: completed runs with finite x and y.
   StudyFigure fig;
   std::vector<double> xs, ys;
+  std::vector<std::string> unhealthy;  // plotted runs whose health is "fail: …", for the fit
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const auto& row = t.rows[r];
     const std::string run = ri >= 0 ? row[ri] : "row " + std::to_string(r + 1);
@@ -1067,6 +1071,13 @@ StudyFigure plot_study_column(const PlotOptions& o) {
     xs.push_back(*x);
     ys.push_back(o.negate_y ? -*y : *y);
     fig.plotted.push_back(run);
+    if (hi >= 0 && row[hi].rfind("fail", 0) == 0) {
+      const ColumnUnit u = study_unit(key.column);
+      std::ostringstream what;
+      what << run << " (row " << r + 1 << ", impact speed " << std::setprecision(6) << *x * u.scale
+           << (u.unit.empty() ? "" : " " + u.unit) << "): " << row[hi];
+      unhealthy.push_back(what.str());
+    }
   }
   const auto joined = [](const std::vector<std::string>& v) {
     std::string s;
@@ -1093,6 +1104,16 @@ StudyFigure plot_study_column(const PlotOptions& o) {
   if (o.negate_y) yu.quantity = "-" + yu.quantity;
   const std::string x_unit = xu.unit.empty() ? "" : " " + xu.unit, y_unit = yu.unit.empty() ? "" : " " + yu.unit;
   std::optional<csph::BallisticLimit> estimate;
+  if (o.fit == "recht_ipson" && !unhealthy.empty()) {
+    std::string list;
+    for (const auto& u : unhealthy) list += "\n  " + u;
+    const std::string head = std::to_string(unhealthy.size()) + " of the " + std::to_string(xs.size()) +
+                             " runs fitted failed the run-health check (" + csv_path + ", column health):" + list;
+    if (!o.keep_unhealthy)
+      throw std::runtime_error("--fit recht_ipson of " + ycol + " against " + o.x + ": " + head +
+                               "\nA fit through them would carry their errors; give --keep-unhealthy to fit anyway");
+    std::cerr << "csph plot: warning: fitting with --keep-unhealthy: " << head << '\n';
+  }
   if (o.fit == "recht_ipson") {
     std::vector<csph::BallisticPoint> pts;
     for (std::size_t i = 0; i < xs.size(); ++i) pts.push_back({xs[i], ys[i]});

@@ -114,6 +114,7 @@ struct PlotOptions {
   std::string fit;                        // "" or "recht_ipson" (run/ballistic.h)
   std::optional<double> fit_p, fit_a;     // fix the fit's p or a (default: free)
   bool negate_y = false;                  // plot (and fit) −y: a velocity along −z as a speed
+  bool keep_unhealthy = false;            // fit runs whose study.csv health is "fail: …" (with a warning)
 };
 
 // Draws a line chart of the runs' history.csv columns (off-screen VTK charts) to a PNG and
@@ -131,7 +132,9 @@ struct StudyFigure {
 // Study mode (`options.study`): the completed runs of DIR/study.csv, y against x, as points; the
 // measured points as other markers; with fit "recht_ipson" the fitted curve and a vertical line
 // at v_bl, the fit printed to stdout (and written to `csv`). Runs not completed, or without a
-// finite value in x or y, are left out and reported on stderr.
+// finite value in x or y, are left out and reported on stderr. The fit refuses (throws) when a
+// plotted run's `health` column starts with "fail", naming the runs, unless `keep_unhealthy`
+// (then a warning on stderr); a study.csv without a health column is fitted as before.
 StudyFigure plot_study_column(const PlotOptions& options);
 
 // Profile mode: the fields along z (or r) of the frame nearest `profile_at_s` of each run, one

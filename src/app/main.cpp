@@ -99,14 +99,28 @@ int main(int argc, char** argv) {
   bool study_quiet = false;
   std::string study_figure = "png";
   auto* study = app.add_subcommand(
-      "study", "Run a scene over a grid of values; DIR/study.csv (cost and check errors a run) and DIR/study.png");
+      "study", "Run a scene over a grid of values; DIR/study.csv (cost, check errors and health a run) and DIR/study.png");
   study->add_option("scene", study_scene, "Scene file; its \"checks\" give the accuracy metrics")->required();
   study->add_option("--vary", study_vary,
                     "KEY=V1,V2,…: values of one scene key (JSON, as for --set; commas inside [] or \"\"\n"
                     "stay in a value). Repeatable: the runs are the product of the lists.")
       ->required();
-  study->add_option("--out,-o", study_out, "Output directory (new or empty): DIR/run_NNN/, study.csv, study.png")
+  study->add_option("--out,-o", study_out,
+                    "Output directory (new or empty): DIR/run_NNN/, study.csv, study.png (and convergence.csv\n"
+                    "when resolution.h is varied over three or more values)")
       ->required();
+  study->footer(
+      "study.csv: a row a run: run, the varied values, status, exit_code, particles, steps, wall_s, cpu_s,\n"
+      "particle_steps_per_s, peak_memory_MB, threads, <check>.value and <check>.relative_error a check,\n"
+      "max_abs_relative_error, pareto, message, then the run's health from its summary.json: escaped_max,\n"
+      "debris_max, overlap_max_spacings, energy_error_max, energy_created, warnings and health: \"ok\" or\n"
+      "\"fail: <reasons>\" when a completed run had escaped particles, an overlap past 1 particle spacing,\n"
+      "an energy error past 1 % or created energy past 1 % of the initial (empty for a run not completed).\n"
+      "csph plot --study DIR --fit refuses failing runs unless --keep-unhealthy.\n"
+      "convergence.csv (--vary resolution.h with three or more values; runs grouped by the other axes'\n"
+      "values): for each check's value, from the three finest completed runs of a group, the observed order\n"
+      "p, the Richardson-extrapolated value and the fine-grid GCI (Celik et al., J. Fluids Eng. 130 (2008)\n"
+      "078001), or \"not converged\" (oscillatory, no difference, p outside [0.5, 8]); printed at the end.");
   study->add_option("--set", study_sets, "Override a scene value for every run, as for run");
   study->add_option("--jobs,-j", study_jobs,
                     "Runs at once, the cores shared among them (default: as many as cores, one thread\n"

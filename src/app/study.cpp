@@ -2,7 +2,12 @@
 // lists), each run a child `csph run` process in DIR/run_NNN/ (its normal outputs, no PNG
 // frames, its log in DIR/logs/run_NNN.log), then writes DIR/study.csv (one row a run: the varied
 // values, cost, status and each scene check's value and relative error) and DIR/study.png (the
-// checks' |relative error| against wall time, log axes, the Pareto front marked).
+// checks' |relative error| against wall time, log axes, the Pareto front marked). Each row also
+// carries the run's health (run/study_health.h: escaped particles, overlap, energy error and
+// created energy, warnings, "ok" or "fail: …"). A study over three or more values of
+// resolution.h also writes DIR/convergence.csv (run/convergence.h: observed order, Richardson
+// extrapolation and GCI of each check's value from the three finest completed runs of each group
+// of the other axes' values) and prints it as a table at the end.
 //
 // Child processes give each run its own peak memory (VmHWM) and let --jobs N run N at once; a
 // run that fails (unstable, crashed, killed) is a row with its status. --jobs N runs N at once
@@ -35,6 +40,8 @@
 #include "io/dir_lock.h"
 #include "io/files.h"
 #include "run/checks.h"
+#include "run/convergence.h"
+#include "run/study_health.h"
 #include "scene/json_reader.h"
 #include "scene/scene.h"
 
@@ -244,7 +251,10 @@ void write_study_csv(const fs::path& path, const std::vector<Axis>& axes, const 
   for (const auto& a : axes) o << "," << csv_cell(a.key);
   o << ",status,exit_code,particles,steps,wall_s,cpu_s,particle_steps_per_s,peak_memory_MB,threads";
   for (const auto& n : names) o << "," << n << ".value," << n << ".relative_error";
-  o << ",max_abs_relative_error,pareto,message\n";
+  // The run-health columns come after the others (readers of older tables find theirs where
+  // they were): run/study_health.h.
+  o << ",max_abs_relative_error,pareto,message,escaped_max,debris_max,overlap_max_spacings,energy_error_max,"
+       "energy_created,warnings,health\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Run& r = runs[k];
     const json& s = r.summary.is_object() ? r.summary : json::object();
@@ -260,9 +270,99 @@ void write_study_csv(const fs::path& path, const std::vector<Axis>& axes, const 
       o << "," << (c ? number_cell((*c)["value"]) : "") << "," << (c ? number_cell((*c)["relative_error"]) : "");
     }
     o << "," << (std::isfinite(worst[k]) ? csph::fmt17(worst[k]) : "") << "," << (front[k] ? 1 : 0) << ","
-      << csv_cell(r.message) << "\n";
+      << csv_cell(r.message);
+    const csph::RunHealth h = csph::run_health(s, r.status);
+    const auto opt = [](const std::optional<double>& v) { return v ? csph::fmt17(*v) : std::string(); };
+    o << "," << opt(h.escaped_max) << "," << opt(h.debris_max) << "," << opt(h.overlap_max_spacings) << ","
+      << opt(h.energy_error_max) << "," << opt(h.energy_created) << "," << h.warnings << "," << csv_cell(h.health)
+      << "\n";
   }
   csph::write_file_atomic(path.string(), o.str());
+}
+
+// The convergence verdict of a study over resolution.h (axis `h_axis`, three or more values):
+// the runs grouped by the other axes' values; in each group, for each check's value, the three
+// finest completed runs with a value (distinct h) through csph::grid_convergence (Celik et al.
+// 2008, run/convergence.h). One row a group and check in DIR/convergence.csv; a short table on
+// stderr unless quiet.
+void write_convergence(const fs::path& path, const std::vector<Axis>& axes, std::size_t h_axis,
+                       const std::vector<Run>& runs, const std::vector<std::string>& names, bool quiet) {
+  struct Group {
+    std::vector<std::string> values;  // the other axes' JSON texts
+    std::vector<std::size_t> runs;
+  };
+  std::vector<Group> groups;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    std::vector<std::string> key;
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      if (a != h_axis) key.push_back(runs[k].values[a]);
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.values == key; });
+    if (g == groups.end()) g = groups.insert(groups.end(), Group{key, {}});
+    g->runs.push_back(k);
+  }
+
+  std::ostringstream o, table;
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    if (a != h_axis) o << csv_cell(axes[a].key) << ",";
+  o << "metric,h1,h2,h3,f1,f2,f3,observed_order,extrapolated,gci_fine,verdict\n";
+  const auto cell = [](double v) { return std::isfinite(v) ? csph::fmt17(v) : std::string(); };
+  const auto short_num = [](double v) {
+    char buf[32];
+    if (!std::isfinite(v)) return std::string("-");
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return std::string(buf);
+  };
+  for (const auto& g : groups) {
+    std::string group_text;
+    for (std::size_t a = 0, i = 0; a < axes.size(); ++a)
+      if (a != h_axis) group_text += (group_text.empty() ? "" : ", ") + axes[a].key + "=" + value_text(g.values[i++]);
+    for (const auto& n : names) {
+      // The group's completed runs with a finite h and a finite value of the check, finest first.
+      std::vector<csph::GridValue> pts;
+      for (std::size_t k : g.runs) {
+        const Run& r = runs[k];
+        if (r.status != "completed") continue;
+        const json h = json::parse(r.values[h_axis], nullptr, false);
+        const json* c = check_row(r, n);
+        if (!h.is_number() || !c || !(*c)["value"].is_number()) continue;
+        const double hv = h.get<double>(), fv = (*c)["value"].get<double>();
+        if (std::isfinite(hv) && hv > 0 && std::isfinite(fv)) pts.push_back({hv, fv});
+      }
+      std::stable_sort(pts.begin(), pts.end(), [](const auto& x, const auto& y) { return x.h < y.h; });
+      pts.erase(std::unique(pts.begin(), pts.end(), [](const auto& x, const auto& y) { return x.h == y.h; }), pts.end());
+      csph::GridConvergence c;
+      if (pts.size() >= 3) {
+        try {
+          c = csph::grid_convergence({pts[0], pts[1], pts[2]});
+        } catch (const std::invalid_argument& e) {
+          c.verdict = std::string("not converged: ") + e.what();
+        }
+      } else {
+        double* hs[3] = {&c.h1, &c.h2, &c.h3};
+        double* fs[3] = {&c.f1, &c.f2, &c.f3};
+        for (std::size_t i = 0; i < pts.size(); ++i) *hs[i] = pts[i].h, *fs[i] = pts[i].value;
+        c.verdict = "not converged: " + std::to_string(pts.size()) + " of the 3 completed runs at different h needed " +
+                    (pts.size() == 1 ? "has" : "have") + " a value of " + n + ".value";
+      }
+      for (const auto& v : g.values) o << csv_cell(value_text(v)) << ",";
+      o << n << ".value," << cell(c.h1) << "," << cell(c.h2) << "," << cell(c.h3) << "," << cell(c.f1) << ","
+        << cell(c.f2) << "," << cell(c.f3) << "," << cell(c.observed_order) << "," << cell(c.extrapolated) << ","
+        << cell(c.gci_fine) << "," << csv_cell(c.verdict) << "\n";
+      char line[512];
+      std::snprintf(line, sizeof line, "  %-28s p %-8s extrapolated %-11s GCI_fine %-9s %s\n",
+                    ((group_text.empty() ? "" : group_text + ": ") + n).c_str(), short_num(c.observed_order).c_str(),
+                    short_num(c.extrapolated).c_str(),
+                    std::isfinite(c.gci_fine) ? (short_num(100.0 * c.gci_fine) + " %").c_str() : "-",
+                    c.verdict.c_str());
+      table << line;
+    }
+  }
+  csph::write_file_atomic(path.string(), o.str());
+  if (quiet) return;
+  std::fprintf(stderr, "csph study: convergence in resolution.h (the three finest completed runs; Celik et al. 2008): %s\n",
+               path.c_str());
+  if (names.empty()) std::fprintf(stderr, "  no run reported a check value\n");
+  std::fputs(table.str().c_str(), stderr);
 }
 
 #ifdef CSPH_HAVE_RENDER
@@ -403,6 +503,9 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
   }
   const std::vector<bool> front = csph::pareto_front(wall, worst);
   write_study_csv(dir / "study.csv", axes, runs, names, worst, front);
+  std::size_t h_axis = axes.size();
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    if (axes[a].key == "resolution.h" && axes[a].values.size() >= 3) h_axis = a;
 #ifdef CSPH_HAVE_RENDER
   if (std::any_of(worst.begin(), worst.end(), [](double e) { return std::isfinite(e); }))
     draw_study(dir / ("study." + figure_format), runs, names, worst, front);
@@ -418,6 +521,8 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
       if (r.status != "completed")
         std::fprintf(stderr, "  %s: %s %s\n", r.dir.filename().c_str(), r.status.c_str(), r.message.c_str());
   }
+  // The convergence verdict last, after the study's report: the table ends the output.
+  if (h_axis < axes.size()) write_convergence(dir / "convergence.csv", axes, h_axis, runs, names, quiet);
   if (g_study_signal.load() != 0) return 128 + g_study_signal.load();
   return 0;
 }

@@ -1,8 +1,9 @@
 // `csph plot --study DIR`: a study.csv column against a varied key, with measured points and
 // the Recht–Ipson fit. The study.csv is synthetic, written as src/app/study.cpp writes it (the
 // varied vector quoted, a run that blew up with empty cells); its residual speeds are the exact
-// relation, so the printed v_bl must be the one it was made with. Figures are judged by pixel
-// statistics, never by exact bytes.
+// relation, so the printed v_bl must be the one it was made with. A copy with the run-health
+// columns and one failing run: the fit refuses it, naming the run, unless --keep-unhealthy.
+// Figures are judged by pixel statistics, never by exact bytes.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -182,4 +183,81 @@ TEST_CASE("plot --study refuses what it cannot plot, naming the file and the opt
   CHECK(run_logged("plot --study \"" + empty.string() + "\" --x h --y e.value", log) == 2);
   CHECK_THAT(text_of(log), Catch::Contains("no completed run has a number in both h and e.value") &&
                                Catch::Contains("run_000 (status unstable)"));
+}
+
+namespace {
+
+// The study of write_study as csph study now writes it, with the run-health columns after the
+// others: every run "ok" but `failing` (a run index), whose health is "fail: …"; the unstable
+// run_004 has an empty health, as a run that did not complete has.
+fs::path write_health_study(const std::string& tag, int failing) {
+  const fs::path dir = write_study(tag);
+  std::ifstream in(dir / "study.csv");
+  std::string line, text;
+  for (int k = -1; std::getline(in, line); ++k) {
+    if (k < 0) line += ",escaped_max,debris_max,overlap_max_spacings,energy_error_max,energy_created,warnings,health";
+    else if (k == 4) line += ",0,,,,,0,";
+    else if (k == failing) line += ",2,,0.3,0.004,,1,fail: escaped_max 2 > 0";
+    else line += ",0,,0.3,0.004,0.001,0,ok";
+    text += line + "\n";
+  }
+  in.close();
+  std::ofstream(dir / "study.csv") << text;
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("plot --study --fit refuses runs that failed the run-health check, unless --keep-unhealthy",
+          "[render][plot][study]") {
+  no_display();
+  const fs::path dir = write_health_study("plot_study_health", 5);  // run_005: 420 m/s, perforated
+  const fs::path log = dir / "log.txt", png = dir / "fit.png";
+  const std::string base = "plot --study \"" + dir.string() + "\" --x bodies.0.velocity --y residual.value --out \"" +
+                           png.string() + "\" --size 320x200 ";
+  CHECK(run_logged(base + "--fit recht_ipson", log) == 2);
+  std::string out = text_of(log);
+  INFO(out);
+  CHECK_THAT(out, Catch::Contains("1 of the 9 runs fitted failed the run-health check") &&
+                      Catch::Contains("run_005 (row 6, impact speed 420 m/s): fail: escaped_max 2 > 0") &&
+                      Catch::Contains("--keep-unhealthy"));
+  CHECK_FALSE(fs::exists(png));  // a refused fit writes nothing
+
+  CHECK(run_logged(base + "--fit recht_ipson --keep-unhealthy", log) == 0);
+  out = text_of(log);
+  CHECK_THAT(out, Catch::Contains("warning: fitting with --keep-unhealthy") && Catch::Contains("run_005") &&
+                      Catch::Contains("v_bl = "));
+  // The exact relation was written for every run: the fit is the one without the health columns.
+  std::smatch m;
+  REQUIRE(std::regex_search(out, m, std::regex("v_bl = ([0-9.eE+-]+) m/s")));
+  CHECK(std::stod(m[1]) == Approx(kLimit).margin(0.5e-3));
+  CHECK(fs::exists(png));
+
+  // A plot without a fit draws every completed run, failing or not; --keep-unhealthy needs --fit.
+  CHECK(run_logged(base, log) == 0);
+  CHECK(run_logged(base + "--keep-unhealthy", log) == 2);
+  CHECK_THAT(text_of(log), Catch::Contains("--keep-unhealthy with --study applies to a fit"));
+
+  SECTION("the function: healthy runs fit without a word, a failing run left out of the plot is no matter") {
+    const fs::path ok = write_health_study("plot_study_healthy", -1);
+    PlotOptions o;
+    o.study = ok.string();
+    o.x = "bodies.0.velocity";
+    o.y = {"residual.value"};
+    o.fit = "recht_ipson";
+    o.out = (ok / "fit.png").string();
+    o.width = 320;
+    o.height = 200;
+    CHECK(plot_study_column(o).fit);
+    // run_009 has no residual value: it is left out, so its failing health does not stop the fit.
+    const fs::path left_out = write_health_study("plot_study_health_left_out", 9);
+    o.study = left_out.string();
+    o.out = (left_out / "fit.png").string();
+    CHECK(plot_study_column(o).fit);
+    o.study = dir.string();
+    o.out = (dir / "fit2.png").string();
+    CHECK_THROWS_WITH(plot_study_column(o), Catch::Contains("run_005"));
+    o.keep_unhealthy = true;
+    CHECK(plot_study_column(o).fit);
+  }
 }

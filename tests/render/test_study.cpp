@@ -1,18 +1,25 @@
 // `csph study` end to end (the executable, as a user runs it): a 2×1 grid of the coarse rod,
 // one run stable and one far above the stability limit, gives study.csv with a row a run (the
 // unstable one a row with its status, not a crash of the study), each row's check values those
-// of the run's own summary.json, and a study.png with drawn points. A non-empty DIR and a bad
-// --vary key are refused before anything runs.
+// of the run's own summary.json (the run-health columns too), and a study.png with drawn points.
+// A non-empty DIR and a bad --vary key are refused before anything runs. A 3 × 2 grid over
+// resolution.h and resolution.nph of very short runs writes convergence.csv, a row a group and
+// check, from the study's own values.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "../csv_support.h"
 #include "render_test_support.h"
+#include "run/convergence.h"
+#include "run/study_health.h"
 
 using namespace csph::render::test;
 
@@ -62,6 +69,32 @@ TEST_CASE("csph study: a row a run, failed runs included, and the error-vs-time 
   }
   CHECK(summary["checks"].size() == 5);
   CHECK(std::stod(rows[0].at("max_abs_relative_error")) == Approx(worst).epsilon(1e-12));
+
+  // The run-health columns, after the others, copied from summary.json.
+  const std::vector<std::string> header = csph::test::split_csv_line([&] {
+    std::ifstream in(out / "study.csv");
+    std::string line;
+    std::getline(in, line);
+    return line;
+  }());
+  const std::vector<std::string> tail{"message",          "escaped_max",    "debris_max", "overlap_max_spacings",
+                                      "energy_error_max", "energy_created", "warnings",   "health"};
+  REQUIRE(header.size() > tail.size());
+  CHECK(std::vector<std::string>(header.end() - long(tail.size()), header.end()) == tail);
+  CHECK(std::stod(rows[0].at("escaped_max")) == summary["escaped_particles"]["max"].get<double>());
+  CHECK(std::stod(rows[0].at("overlap_max_spacings")) ==
+        Approx(summary["contact"]["max_overlap_spacings"].get<double>()).epsilon(1e-12));
+  CHECK(std::stod(rows[0].at("energy_error_max")) ==
+        Approx(summary["energy"]["max_relative_error"].get<double>()).epsilon(1e-12));
+  CHECK(rows[0].at("debris_max").empty() == !summary.contains("failed_debris"));
+  CHECK(rows[0].at("energy_created").empty() == !summary["energy"].contains("created_relative"));
+  CHECK(std::stol(rows[0].at("warnings")) == long(summary.value("warnings", nlohmann::json::array()).size()));
+  // The coarse rod at CFL 0.3 is a healthy run: nothing escapes, the overlap stays well within a
+  // spacing, energy within 1 %.
+  CHECK(rows[0].at("health") == "ok");
+  CHECK(rows[0].at("health") == csph::run_health(summary, "completed").health);
+  CHECK(rows[1].at("health").empty());  // not completed: not judged
+  CHECK_FALSE(fs::exists(out / "convergence.csv"));  // resolution.h not varied
   CHECK(!fs::exists(out / "run_000" / "png"));  // no PNG frames in a study
 
   const Image img = read_png(out / "study.png");
@@ -76,4 +109,51 @@ TEST_CASE("csph study: a row a run, failed runs included, and the error-vs-time 
     CHECK(run_csph("study " + kRod + " --vary resolution.hh=4e-4 --out \"" + bad.string() + "\" --quiet") == 2);
     CHECK(!fs::exists(bad));
   }
+}
+
+TEST_CASE("csph study over three values of resolution.h: convergence.csv, a row a group and check", "[render][study]") {
+  no_display();
+  const fs::path out = temp_dir("study_convergence") / "h";
+  // 2 µs of the coarse rods (396 to 664 particles, under 200 steps: about 0.4 s a run): before the
+  // wave returns, so most checks have no value yet (their rows say so) and the rebound velocity
+  // has one. The h axis first, so that a group's runs are not adjacent in the grid.
+  REQUIRE(run_csph("study " + kRod + " --set time.dt_s=null --set time.end_s=2e-6 --vary resolution.h=5e-4,4.5e-4,4e-4 " +
+                   "--vary resolution.nph=1.65,2 --out \"" + out.string() + "\" --quiet") == 0);
+  const auto runs = csph::test::read_csv_rows((out / "study.csv").string());
+  REQUIRE(runs.size() == 6);
+  std::ifstream in(out / "convergence.csv");
+  std::string header;
+  std::getline(in, header);
+  CHECK(header == "resolution.nph,metric,h1,h2,h3,f1,f2,f3,observed_order,extrapolated,gci_fine,verdict");
+  const auto rows = csph::test::read_csv_rows((out / "convergence.csv").string());
+  REQUIRE(rows.size() == 2 * 5);  // two groups (nph), five checks
+  int measured = 0;
+  for (const auto& row : rows) {
+    const std::string metric = row.at("metric");
+    INFO(row.at("resolution.nph") << " " << metric << ": " << row.at("verdict"));
+    // The group's completed runs with a value, finest first, read back from study.csv.
+    std::vector<csph::GridValue> pts;
+    for (const auto& r : runs)
+      if (r.at("resolution.nph") == row.at("resolution.nph") && r.at("status") == "completed" && !r.at(metric).empty())
+        pts.push_back({std::stod(r.at("resolution.h")), std::stod(r.at(metric))});
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.h < b.h; });
+    if (pts.size() < 3) {
+      CHECK_THAT(row.at("verdict"), Catch::StartsWith("not converged: " + std::to_string(pts.size()) + " of the 3"));
+      CHECK(row.at("observed_order").empty());
+      continue;
+    }
+    ++measured;
+    REQUIRE(pts.size() == 3);
+    CHECK(std::stod(row.at("h1")) == pts[0].h);
+    CHECK(std::stod(row.at("h3")) == pts[2].h);
+    CHECK(std::stod(row.at("f1")) == pts[0].value);
+    CHECK(std::stod(row.at("f2")) == pts[1].value);
+    CHECK(std::stod(row.at("f3")) == pts[2].value);
+    const csph::GridConvergence c = csph::grid_convergence({pts[0], pts[1], pts[2]});
+    CHECK(row.at("verdict") == c.verdict);
+    CHECK(row.at("observed_order").empty() == std::isnan(c.observed_order));
+    CHECK(row.at("gci_fine").empty() == std::isnan(c.gci_fine));
+    if (c.converged) CHECK(std::stod(row.at("extrapolated")) == Approx(c.extrapolated).epsilon(1e-14));
+  }
+  CHECK(measured >= 2);  // rebound_right in both groups
 }
