@@ -62,7 +62,7 @@ if(CSPH_RENDER)
 endif()
 
 # --- the executable ---------------------------------------------------------------------
-add_executable(csph src/app/main.cpp src/app/bench.cpp src/app/bench_roofline.cpp src/app/study.cpp)
+add_executable(csph src/app/main.cpp src/app/bench.cpp src/app/bench_roofline.cpp src/app/study.cpp src/app/validate.cpp)
 target_link_libraries(csph PRIVATE csph_solver CLI11::CLI11)
 if(CSPH_RENDER)
   target_link_libraries(csph PRIVATE csph_render)

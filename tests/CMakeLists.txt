@@ -35,6 +35,12 @@ add_test(NAME no_mayfail COMMAND ${CMAKE_COMMAND} "-DBINARIES=$<TARGET_FILE:csph
          -P ${CMAKE_CURRENT_SOURCE_DIR}/no_mayfail.cmake)
 set_tests_properties(no_mayfail PROPERTIES LABELS "unit")
 
+# The validation matrix at its quick size (docs/accuracy.md): every case under every preset
+# completes with its health "ok" (exit 0); the errors are the full size's business.
+add_test(NAME validate_quick COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" validate --quick --quiet --matrix \"$2\" --out \"$1\""
+         $<TARGET_FILE:csph> ${CMAKE_CURRENT_BINARY_DIR}/validate_quick ${PROJECT_SOURCE_DIR}/configs/validation/matrix.json)
+set_tests_properties(validate_quick PROPERTIES LABELS "case" TIMEOUT 1800)
+
 # The command line: bad input is refused with exit code 2 and a message naming file and key.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DCSPH=$<TARGET_FILE:csph> -DSRC=${PROJECT_SOURCE_DIR}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -DRENDER=${CSPH_RENDER} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)

@@ -32,6 +32,8 @@ int bench_scaling_main(const std::string& scene_path, const std::vector<std::str
 int study_main(const std::string& scene_path, const std::vector<std::string>& varies,
                const std::vector<std::string>& sets, const std::string& out_dir, int jobs, bool quiet,
                const std::string& figure_format);
+int validate_main(const std::string& matrix_path, bool quick, const std::string& out_dir,
+                  const std::vector<std::string>& only, int jobs, bool quiet);
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -134,6 +136,30 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->type_name("FORMAT");
 
+  // --- validate ---
+  std::string validate_matrix = "configs/validation/matrix.json", validate_out;
+  std::vector<std::string> validate_cases;
+  bool validate_quick = false, validate_quiet = false;
+  int validate_jobs = 0;
+  auto* validate = app.add_subcommand(
+      "validate", "The validation matrix: each case under each preset; DIR/validation.md, .csv and .png");
+  validate->add_option("--out,-o", validate_out, "Output directory (new or empty): DIR/<case>/ (a study each), "
+                                                 "validation.csv, validation.md, validation.png")
+      ->required();
+  validate->add_flag("--quick", validate_quick,
+                     "The matrix's quick size (coarse, seconds a run: the default test suite's); else its full size");
+  validate->add_option("--matrix", validate_matrix, "The matrix file (cases, their scenes and sizes)")
+      ->capture_default_str();
+  validate->add_option("--cases", validate_cases, "Only these cases (names in the matrix file)")->delimiter(',');
+  validate->add_option("--jobs,-j", validate_jobs, "Runs at once, as for study (default: one single-thread run a core)");
+  validate->add_flag("--quiet,-q", validate_quiet, "No report");
+  validate->footer(
+      "Each case is a csph study over preset=paper,accurate,fast (DIR/<case>/study.csv, health and all).\n"
+      "validation.md ranks the presets by their worst |relative error| over every referenced check (a run\n"
+      "not completed or unhealthy counts as unbounded) with their cost against the paper preset's, and\n"
+      "names the recommended default: the smallest worst error at no more than 2x the paper's cost.\n"
+      "Exit 0 when every run completed healthy, 1 otherwise (docs/accuracy.md, the validation matrix).");
+
 #ifdef CSPH_HAVE_RENDER
   csph::render::add_commands(app);
 #endif
@@ -193,6 +219,8 @@ int main(int argc, char** argv) {
                      double(r.particles) * double(r.steps) / std::max(r.wall_seconds, 1e-9), out_dir.c_str());
       return r.exit_code;
     }
+    if (*validate)
+      return validate_main(validate_matrix, validate_quick, validate_out, validate_cases, validate_jobs, validate_quiet);
     if (*study) return study_main(study_scene, study_vary, study_sets, study_out, study_jobs, study_quiet,
                                        study_figure);
     if (*bench && bench_modules)

@@ -148,7 +148,10 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
 
   evaluate();
   update_material(true);
-  if (contact_) contact_power_ = contact_->damping_power();
+  if (contact_) {
+    contact_power_ = contact_->damping_power();
+    spring_energy0_ = contact_->spring_energy();
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -435,7 +438,11 @@ StepLimit Simulation::choose_dt() const {
   for (int i = 0; i < n; ++i) {
     const double c = ps_.cs[i];
     const double sound = h / (c + ps_.v[i].norm());
-    const double visc = h / (c + 1.2 * (scene_.visc_alpha * c + scene_.visc_beta * ps_.mu_max[i]));
+    // Failed particles without viscous shear (viscosity.failed_shear_correction "balsara") do not
+    // set the step through the viscosity: debris closing fast had collapsed it (issue 33).
+    const bool debris = cprm_.balsara_failed && ps_.failed[i];
+    const double visc = debris ? std::numeric_limits<double>::infinity()
+                               : h / (c + 1.2 * (scene_.visc_alpha * c + scene_.visc_beta * ps_.mu_max[i]));
     const double a = ps_.dv[i].norm();
     const double acc = a > 0.0 ? std::sqrt(h / a) : std::numeric_limits<double>::infinity();
     if (sound < best.dt) best = {sound, "sound", i};
@@ -695,6 +702,7 @@ void Simulation::save_state(CheckpointData& ck) const {
     ck.put_value("sim.contact_work", contact_work_);
     ck.put_value("sim.contact_power", contact_power_);
     ck.put_value("sim.contact_spring_energy", contact_->spring_energy());
+    ck.put_value("sim.contact_spring_energy0", spring_energy0_);
     ck.put_array("sim.contact_force", contact_->force());
     ck.put_value("sim.contact_stable_dt", contact_->stable_dt());
     ck.put_value("sim.contact_stable_dt_particle", std::int64_t(contact_->stable_dt_particle()));
@@ -739,6 +747,9 @@ void Simulation::restore_state(const CheckpointData& ck) {
     if (!std::isfinite(se) || se < 0.0)
       throw CheckpointError("sim.contact_spring_energy: expected a finite energy >= 0");
     contact_->restore_spring_energy(se);
+    spring_energy0_ = ck.has("sim.contact_spring_energy0") ? ck.get_value<double>("sim.contact_spring_energy0") : 0.0;
+    if (!std::isfinite(spring_energy0_) || spring_energy0_ < 0.0)
+      throw CheckpointError("sim.contact_spring_energy0: expected a finite energy >= 0");
   }
   ck.get_array("sim.x_at_build", x_at_build_, n);
   check_restored_state();
@@ -791,6 +802,7 @@ Energies Simulation::energies() const {
   if (contact_) {
     en.contact = contact_->spring_energy();
     en.contact_work = contact_work_;
+    en.contact_initial = spring_energy0_;
   }
   en.damped = damped_energy_;
   en.plastic = plastic_work_;

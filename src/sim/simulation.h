@@ -45,13 +45,14 @@ struct Energies {
   double damped = 0.0;        // dissipated by the contact's rate (dashpot) term and friction so far
   double contact_work = 0.0;  // the work the contact forces have taken from the bodies so far
                               // (tallied step by step from the leapfrog's kicks, exactly)
+  double contact_initial = 0.0;  // the springs' energy at t = 0 (part of the initial total)
   double wall = 0.0;     // kinetic energy taken by "projection" walls so far (≥ 0; < 0: created)
   double grip = 0.0;     // work the held particles' grips (prescribed_velocity) did on the bodies
   double plastic = 0.0;  // plastic work so far (part of `internal`)
   double shear_elastic = 0.0;  // Σ V S:S/(4G): recoverable deviatoric strain energy (part of `internal`)
   double total() const { return kinetic + internal + contact + damped + wall - grip; }
   // The energy the contact has made (> 0) or lost without its dashpot (< 0), J.
-  double contact_created() const { return contact + damped - contact_work; }
+  double contact_created() const { return contact - contact_initial + damped - contact_work; }
   // Energy created by the contact and the walls (their positive parts), J: what warns.
   double created() const { return std::max(0.0, contact_created()) + std::max(0.0, -wall); }
 };
@@ -181,6 +182,7 @@ class Simulation {
   double plastic_work_ = 0.0;
   double wall_energy_ = 0.0;
   double grip_work_ = 0.0;   // Σ over steps of the grips' work on the bodies, J
+  double spring_energy0_ = 0.0;  // the contact springs' energy at t = 0 (bodies placed overlapping)
   double grip_power_ = 0.0;  // the grips' power at the last evaluation, W
   bool any_jc_ = false;
   long eos_beyond_ = 0;  // particles past the EOS's valid range at the last material update

@@ -45,18 +45,19 @@ TEST_CASE("failed particles sheared at 1e5 1/s carry under 1 % of the viscous sh
           "[unit][viscosity]") {
   // Without the switch (the paper's viscosity, as between intact particles) the linear term
   // acts as a shear viscosity ν ≈ α c h/8 (docs/perforation.md): τ ≈ ρ α c h γ̇/8 = 49 MPa here
-  // (ρ 7850, c 5000 m/s, h 0.1 mm). The measured figure is checked against that estimate to a
-  // factor of 2 (the estimate's own: it takes the pair sums' angular average as 1/8), so the
-  // test measures what the issue describes. With the switch, Balsara's f = |∇·v|/(|∇·v| +
+  // (ρ 7850, c 5000 m/s, h 0.1 mm) were every pair to act; only approaching pairs do (Π_ij = 0
+  // for v_ij·r_ij ≥ 0), half of them in simple shear, so ≈ 25 MPa. Checked to a factor of 2 of
+  // that (the 1/8 is the continuum estimate's angular average, not the lattice's): measured
+  // 23.0 MPa, so the test measures the stress the issue describes. With the switch, Balsara's f = |∇·v|/(|∇·v| +
   // |∇×v| + 1e-4 c/h) is 0 to round-off in simple shear (the lattice's ∇·v of a linear field
   // is exact), so only the quadratic term β μ²/ρ̄ is left: of order β μ/(α c) ≈ h γ̇/c = 0.2 %
-  // of the linear term. The issue's bound: under 1 %.
+  // of the linear term. The issue's bound: under 1 %. Measured: 0.021 MPa, 0.09 %.
   const double before = viscous_shear_stress(false);
   const double after = viscous_shear_stress(true);
   const double estimate = 7850.0 * 1.0 * 5000.0 * 1e-4 * 1e5 / 8.0;
   INFO("viscous shear stress: " << before / 1e6 << " MPa without the switch (estimate " << estimate / 1e6
                                 << " MPa), " << after / 1e6 << " MPa with it");
-  CHECK(before > 0.5 * estimate);
-  CHECK(before < 2.0 * estimate);
+  CHECK(before > 0.25 * estimate);
+  CHECK(before < 1.0 * estimate);
   CHECK(std::abs(after) < 0.01 * before);
 }

@@ -33,7 +33,8 @@ json aluminium_scene(const json& fracture) {
           {"bodies",
            {{{"name", "plate"}, {"material", "al6061"},
              {"shape", {{"type", "plate"}, {"radius", 0.01}, {"thickness", 0.003}, {"center", {0.0, 0.0}}}},
-             {"velocity", {0.0, 0.0}}}}}};
+             {"velocity", {0.0, 0.0}}}}},
+          {"output", json::object()}};
 }
 
 }  // namespace

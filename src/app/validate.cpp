@@ -1,0 +1,336 @@
+// csph validate: the validation matrix. Each case of a matrix file (configs/validation/
+// matrix.json: a scene with referenced checks, the `--set`s that clear its numerical keys, and
+// its `quick` and `full` sizes) is run as a `csph study` over the presets (--vary preset=…) into
+// DIR/<case>/, and the studies are gathered into one table:
+//   DIR/validation.csv  one row a check and preset: case, preset, status, health, particles,
+//                       steps, particle_steps, wall_s, check, value, reference, relative_error,
+//                       tolerance, pass
+//   DIR/validation.md   the presets ranked by their worst |relative error| over every
+//                       referenced check (a run that did not complete or failed its health
+//                       counts as unbounded), their cost in particle-steps against the paper
+//                       preset's, each case's worst error, and every check's error a preset
+//   DIR/validation.png  (with the renderer) each case's worst error against its wall time, a
+//                       series a preset: the map users choose a preset from
+// Exit 0 when every run completed with its health "ok", else 1 (the quick size's test asserts
+// that); bad input exits 2.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/files.h"
+#include "io/run_files.h"
+#include "scene/json_reader.h"
+#include "scene/scene.h"
+
+#ifdef CSPH_HAVE_RENDER
+#include "render/tools.h"
+#endif
+
+int study_main(const std::string& scene_path, const std::vector<std::string>& varies,
+               const std::vector<std::string>& sets, const std::string& out_dir, int jobs, bool quiet,
+               const std::string& figure_format);
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Case {
+  std::string name, scene, what;
+  std::vector<std::string> sets;  // both sizes, then the size's own
+};
+
+struct Matrix {
+  std::vector<std::string> presets;
+  std::vector<Case> cases;
+};
+
+std::vector<std::string> string_list(const json& j, const std::string& where) {
+  std::vector<std::string> out;
+  if (j.is_null()) return out;
+  if (!j.is_array()) throw csph::SceneError(where + ": expected an array of strings");
+  for (const auto& v : j) {
+    if (!v.is_string()) throw csph::SceneError(where + ": expected an array of strings, got " + v.dump());
+    out.push_back(v.get<std::string>());
+  }
+  return out;
+}
+
+Matrix read_matrix(const std::string& path, bool quick, const std::vector<std::string>& only) {
+  const json doc = csph::parse_json_text(csph::read_regular_file(path, csph::kMaxTextFileBytes, "matrix"), path);
+  if (!doc.is_object() || !doc.contains("cases") || !doc["cases"].is_array())
+    throw csph::SceneError(path + ": cases: expected an array of cases");
+  Matrix m;
+  m.presets = doc.contains("presets") ? string_list(doc["presets"], path + ": presets") : csph::preset_names();
+  for (const auto& p : m.presets)
+    if (std::find(csph::preset_names().begin(), csph::preset_names().end(), p) == csph::preset_names().end())
+      throw csph::SceneError(path + ": presets: expected names among paper, accurate, fast, got \"" + p + "\"");
+  const fs::path base = fs::path(path).parent_path();
+  for (std::size_t k = 0; k < doc["cases"].size(); ++k) {
+    const json& c = doc["cases"][k];
+    const std::string where = path + ": cases." + std::to_string(k);
+    if (!c.is_object() || !c.contains("name") || !c["name"].is_string() || !c.contains("scene") ||
+        !c["scene"].is_string())
+      throw csph::SceneError(where + ": expected an object with a \"name\" and a \"scene\"");
+    Case cs;
+    cs.name = c["name"].get<std::string>();
+    if (cs.name.empty() || cs.name.find_first_of("/ ,\"") != std::string::npos)
+      throw csph::SceneError(where + ".name: expected a name without slashes, spaces, commas or quotes");
+    if (!only.empty() && std::find(only.begin(), only.end(), cs.name) == only.end()) continue;
+    cs.scene = (base / c["scene"].get<std::string>()).lexically_normal().string();
+    cs.what = c.value("what", std::string());
+    cs.sets = string_list(c.value("set", json()), where + ".set");
+    for (const auto& s : string_list(c.value(quick ? "quick" : "full", json()), where + (quick ? ".quick" : ".full")))
+      cs.sets.push_back(s);
+    m.cases.push_back(cs);
+  }
+  for (const auto& o : only)
+    if (std::none_of(m.cases.begin(), m.cases.end(), [&](const Case& c) { return c.name == o; }))
+      throw csph::SceneError(path + ": --cases: no case named \"" + o + "\"");
+  return m;
+}
+
+double number_or_nan(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
+
+std::string cell(double v) { return std::isfinite(v) ? csph::fmt17(v) : ""; }
+
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+std::string percent(double e) {
+  if (!std::isfinite(e)) return "—";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f %%", 100.0 * e);
+  return b;
+}
+
+// One run of the matrix: a case under a preset.
+struct Row {
+  std::string case_name, preset, status, health;
+  double particles = NAN, steps = NAN, wall_s = NAN;
+  json checks = json::array();  // the run's summary.json "checks"
+  double worst = NAN;           // largest |relative_error| of its referenced checks (∞: failed)
+};
+
+}  // namespace
+
+int validate_main(const std::string& matrix_path, bool quick, const std::string& out_dir,
+                  const std::vector<std::string>& only, int jobs, bool quiet) {
+  const Matrix m = read_matrix(matrix_path, quick, only);
+  if (m.cases.empty()) throw csph::SceneError(matrix_path + ": expected at least one case");
+  const fs::path dir(out_dir);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
+    throw csph::IoError(out_dir + ": exists and is not an empty directory; the matrix needs a new or empty one");
+  fs::create_directories(dir, ec);
+  if (ec) throw csph::IoError(out_dir + ": cannot create the output directory (" + ec.message() + ")");
+
+  std::string vary = "preset=";
+  for (std::size_t p = 0; p < m.presets.size(); ++p) vary += (p ? ",\"" : "\"") + m.presets[p] + "\"";
+  std::vector<Row> rows;
+  for (const Case& c : m.cases) {
+    if (!quiet) std::fprintf(stderr, "csph validate: %s (%s)\n", c.name.c_str(), c.what.c_str());
+    const fs::path cdir = dir / c.name;
+    const int rc = study_main(c.scene, {vary}, c.sets, cdir.string(), jobs, true, "png");
+    if (rc != 0 && rc != 1) return rc;  // interrupted
+    const csph::TextCsv study = csph::read_text_csv((cdir / "study.csv").string());
+    const long kr = study.column("run"), kp = study.column("preset"), ks = study.column("status"),
+               kh = study.column("health"), kn = study.column("particles"), kt = study.column("steps"),
+               kw = study.column("wall_s");
+    if (kr < 0 || kp < 0 || ks < 0 || kh < 0)
+      throw csph::IoError((cdir / "study.csv").string() + ": expected run, preset, status and health columns");
+    for (const auto& r : study.rows) {
+      Row row;
+      row.case_name = c.name;
+      row.preset = r[kp];
+      row.status = r[ks];
+      row.health = r[kh];
+      const auto num = [&](long k) { return k >= 0 && !r[k].empty() ? std::stod(r[k]) : NAN; };
+      row.particles = num(kn);
+      row.steps = num(kt);
+      row.wall_s = num(kw);
+      json summary;
+      try {
+        summary = json::parse(csph::read_regular_file((cdir / r[kr] / "summary.json").string(),
+                                                      csph::kMaxTextFileBytes, "summary"));
+      } catch (const std::exception&) {
+        summary = json::object();
+      }
+      if (summary.is_object() && summary.contains("checks") && summary["checks"].is_array())
+        row.checks = summary["checks"];
+      const bool healthy = row.status == "completed" && row.health == "ok";
+      double worst = healthy ? 0.0 : INFINITY;
+      bool any = false;
+      for (const auto& ck : row.checks) {
+        if (!ck.is_object() || !ck.contains("reference") || !ck["reference"].is_number()) continue;
+        any = true;
+        const double e = number_or_nan(ck.value("relative_error", json()));
+        worst = std::max(worst, std::isfinite(e) ? std::abs(e) : INFINITY);
+      }
+      row.worst = any || !healthy ? worst : NAN;
+      rows.push_back(row);
+    }
+  }
+
+  // validation.csv: one row a check and run.
+  std::ostringstream csv;
+  csv << "case,preset,status,health,particles,steps,particle_steps,wall_s,check,value,reference,relative_error,"
+         "tolerance,pass\n";
+  for (const Row& r : rows) {
+    const std::string head = r.case_name + "," + r.preset + "," + r.status + "," + csv_text(r.health) + "," +
+                             cell(r.particles) + "," + cell(r.steps) + "," + cell(r.particles * r.steps) + "," +
+                             cell(r.wall_s);
+    if (r.checks.empty()) csv << head << ",,,,,,\n";
+    for (const auto& ck : r.checks) {
+      const json pass = ck.value("pass", json());
+      csv << head << "," << csv_text(ck.value("name", std::string())) << "," << cell(number_or_nan(ck.value("value", json())))
+          << "," << cell(number_or_nan(ck.value("reference", json()))) << ","
+          << cell(number_or_nan(ck.value("relative_error", json()))) << ","
+          << cell(number_or_nan(ck.value("tolerance", json()))) << ","
+          << (pass.is_boolean() ? (pass.get<bool>() ? "1" : "0") : "") << "\n";
+    }
+  }
+  csph::write_file_atomic((dir / "validation.csv").string(), csv.str());
+
+  // Per preset: the worst error over the matrix, its case, the cost.
+  struct Total {
+    double worst = 0.0, particle_steps = 0.0, wall_s = 0.0;
+    std::string worst_case;
+    int unhealthy = 0, runs = 0;
+  };
+  std::map<std::string, Total> totals;
+  for (const Row& r : rows) {
+    Total& t = totals[r.preset];
+    ++t.runs;
+    if (!(r.status == "completed" && r.health == "ok")) ++t.unhealthy;
+    if (std::isfinite(r.particles * r.steps)) t.particle_steps += r.particles * r.steps;
+    if (std::isfinite(r.wall_s)) t.wall_s += r.wall_s;
+    if (!std::isnan(r.worst) && !(r.worst <= t.worst)) {
+      t.worst = r.worst;
+      t.worst_case = r.case_name;
+    }
+  }
+  std::vector<std::string> order = m.presets;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const std::string& a, const std::string& b) { return totals[a].worst < totals[b].worst; });
+  const double paper_cost = totals.count("paper") ? totals["paper"].particle_steps : NAN;
+  // The recommended default: the smallest worst-case error at no more than twice the paper
+  // preset's particle-steps (issue 33).
+  std::string best;
+  for (const auto& p : order)
+    if (!std::isfinite(paper_cost) || totals[p].particle_steps <= 2.0 * paper_cost) {
+      best = p;
+      break;
+    }
+
+  std::ostringstream md;
+  md << "# Validation matrix (" << (quick ? "quick" : "full") << " size)\n\n"
+     << "Made by `csph validate" << (quick ? " --quick" : "") << "` from " << matrix_path
+     << ". Worst |relative error| over each preset's referenced checks (a run that did not complete or "
+        "failed its health counts as unbounded, ∞); cost in particle-steps, and against the paper preset's.\n\n"
+     << "| preset | worst error | in | unhealthy runs | particle-steps | × paper | wall s |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& p : order) {
+    const Total& t = totals[p];
+    char line[512];
+    std::snprintf(line, sizeof line, "| %s%s | %s | %s | %d of %d | %.3g | %.2f | %.1f |\n", p.c_str(),
+                  p == best ? " (recommended)" : "", std::isfinite(t.worst) ? percent(t.worst).c_str() : "∞",
+                  t.worst_case.c_str(), t.unhealthy, t.runs, t.particle_steps,
+                  std::isfinite(paper_cost) && paper_cost > 0 ? t.particle_steps / paper_cost : NAN, t.wall_s);
+    md << line;
+  }
+  md << "\nRecommended default (the smallest worst-case error at no more than 2× the paper preset's cost): **"
+     << best << "**.\n\n## Each case's worst error\n\n| case |";
+  for (const auto& p : m.presets) md << " " << p << " |";
+  md << "\n|---|";
+  for (std::size_t p = 0; p < m.presets.size(); ++p) md << "---|";
+  md << "\n";
+  for (const Case& c : m.cases) {
+    md << "| " << c.name << " |";
+    for (const auto& p : m.presets)
+      for (const Row& r : rows)
+        if (r.case_name == c.name && r.preset == p) {
+          std::string s = std::isnan(r.worst) ? "(no reference)" : std::isfinite(r.worst) ? percent(r.worst) : "∞";
+          if (r.health != "ok") s += " (" + (r.health.empty() ? r.status : r.health) + ")";
+          md << " " << s << " |";
+        }
+    md << "\n";
+  }
+  md << "\n## Every check\n\n| case | check | reference |";
+  for (const auto& p : m.presets) md << " " << p << " |";
+  md << "\n|---|---|---|";
+  for (std::size_t p = 0; p < m.presets.size(); ++p) md << "---|";
+  md << "\n";
+  for (const Case& c : m.cases) {
+    std::vector<std::string> names;
+    json refs = json::object();
+    for (const Row& r : rows)
+      if (r.case_name == c.name)
+        for (const auto& ck : r.checks) {
+          const std::string n = ck.value("name", std::string());
+          if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+          refs[n] = ck.value("reference", json());
+        }
+    for (const auto& n : names) {
+      md << "| " << c.name << " | " << n << " | " << (refs[n].is_number() ? csph::fmt17(refs[n].get<double>()) : "—")
+         << " |";
+      for (const auto& p : m.presets) {
+        std::string s = "—";
+        for (const Row& r : rows)
+          if (r.case_name == c.name && r.preset == p)
+            for (const auto& ck : r.checks)
+              if (ck.value("name", std::string()) == n) {
+                const double e = number_or_nan(ck.value("relative_error", json()));
+                const double v = number_or_nan(ck.value("value", json()));
+                char b[64];
+                if (std::isfinite(e)) std::snprintf(b, sizeof b, "%+.1f %%", 100.0 * e);
+                else if (std::isfinite(v)) std::snprintf(b, sizeof b, "%.4g", v);
+                else std::snprintf(b, sizeof b, "no value");
+                s = b;
+              }
+        md << " " << s << " |";
+      }
+      md << "\n";
+    }
+  }
+  csph::write_file_atomic((dir / "validation.md").string(), md.str());
+
+#ifdef CSPH_HAVE_RENDER
+  csph::render::StudyPlot plot;
+  for (const auto& p : m.presets) {
+    csph::render::StudySeries s;
+    s.name = p;
+    for (const Row& r : rows)
+      if (r.preset == p && std::isfinite(r.worst) && std::isfinite(r.wall_s)) {
+        s.wall_s.push_back(r.wall_s);
+        s.error.push_back(r.worst);
+      }
+    plot.checks.push_back(s);
+  }
+  try {
+    csph::render::plot_study(plot, (dir / "validation.png").string());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "csph validate: validation.png not drawn: %s\n", e.what());
+  }
+#endif
+
+  int bad = 0;
+  for (const Row& r : rows) bad += !(r.status == "completed" && r.health == "ok");
+  if (!quiet) {
+    std::fputs(md.str().substr(0, md.str().find("\n## ")).c_str(), stderr);
+    std::fprintf(stderr, "\ncsph validate: %zu runs, %d not completed or unhealthy; %s/validation.md\n", rows.size(),
+                 bad, out_dir.c_str());
+  }
+  return bad == 0 ? 0 : 1;
+}
