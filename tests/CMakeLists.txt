@@ -41,6 +41,12 @@ add_test(NAME validate_quick COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" validat
          $<TARGET_FILE:csph> ${CMAKE_CURRENT_BINARY_DIR}/validate_quick ${PROJECT_SOURCE_DIR}/configs/validation/matrix.json)
 set_tests_properties(validate_quick PROPERTIES LABELS "case" TIMEOUT 1800)
 
+# A user's own impact through csph study (tests/cli/user_scene.cmake): warned of its input, D ≤ 1,
+# a convergence verdict for its residual velocity.
+add_test(NAME user_scene COMMAND ${CMAKE_COMMAND} -DCSPH=$<TARGET_FILE:csph> -DSRC=${PROJECT_SOURCE_DIR}
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/user_scene -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/user_scene.cmake)
+set_tests_properties(user_scene PROPERTIES LABELS "case" TIMEOUT 900)
+
 # The command line: bad input is refused with exit code 2 and a message naming file and key.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DCSPH=$<TARGET_FILE:csph> -DSRC=${PROJECT_SOURCE_DIR}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -DRENDER=${CSPH_RENDER} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)

@@ -106,6 +106,9 @@ class Contact {
   // its dashpot took) shows in the balance (Simulation::energies, `contact_created`).
   double spring_energy() const { return spring_energy_; }
   void restore_spring_energy(double e) { spring_energy_ = e; }  // from a checkpoint
+  // True when spring_energy() is the energy the forces derive from (the colour potential); the
+  // paper's and the signed gap's ½ k p² is the current pair geometry's, an estimate mid-contact.
+  bool spring_energy_exact() const { return potential_; }
   // Deepest overlap of the last evaluation: metres, and in spacings ((d_i + d_j)/2).
   double max_overlap_m() const { return max_overlap_m_; }
   double max_overlap_spacings() const { return max_overlap_sp_; }

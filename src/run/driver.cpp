@@ -98,6 +98,10 @@ struct DtWatch {
   }
 };
 
+// Mid-contact, the signed gap's and the paper's springs' energy is an estimate good to this
+// share of itself (measured 10 % in Hertz; created_counted).
+constexpr double kSpringEstimate = 0.25;
+
 // Energy created by the contact or a wall past this share of the initial energy warns.
 constexpr double kCreatedWarn = 0.01;
 
@@ -561,6 +565,23 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   // The energy the relative errors are of: the initial (total, or kinetic if larger), or the
   // work the grips have put in if that is larger (a tensile test starts from rest).
   auto energy_scale = [&](const Energies& en) { return std::max(e_scale0, std::abs(en.grip)); };
+  // The springs' energy is exact for the colour potential (its own energy) and, for any
+  // formulation, when no pair acts (0); mid-contact the signed gap's and the paper's are the
+  // ½ k p² of the current pair geometry, an estimate (in Hertz at h = 0.4 mm it read up to 10 %
+  // of the stored energy high: a pair's stiffness grows as it closes), so there the created
+  // energy counts past kSpringEstimate of the stored energy only.
+  auto created_is_exact = [&] {
+    const Contact* c = sim.contact();
+    return !c || c->active_pairs() == 0 || c->spring_energy_exact();
+  };
+  auto created_counted = [&](const Energies& en, bool exact) {
+    return std::max(0.0, en.created() - (exact ? 0.0 : kSpringEstimate * en.contact));
+  };
+  // The balance's error: the integrator's (the work-tallied total, exact at any row) plus the
+  // energy a term created (Energies::created, as counted above).
+  auto energy_error = [&](const Energies& en, bool exact) {
+    return std::abs(en.closed_total() - e0_total) + created_counted(en, exact);
+  };
   auto& reasons = ds.limited_by;
   const double wall_before = ds.wall_seconds;  // of the runs this one continues
   const double t_end = scene.end_s;
@@ -653,10 +674,11 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
       if (esc.total > max_escaped) max_escaped = esc.total;
       ds.max_debris = std::max(ds.max_debris, esc.debris);
       if (esc.total > 0 && first_escape < 0) first_escape = sim.time();
-      ds.max_created_J = std::max(ds.max_created_J, en.created());
+      const bool exact = created_is_exact();
+      ds.max_created_J = std::max(ds.max_created_J, created_counted(en, exact));
       const double e_scale = energy_scale(en);
       if (e_scale > 0) {
-        const double err = std::abs(en.total() - e0_total) / e_scale;
+        const double err = energy_error(en, exact) / e_scale;
         max_energy_err = std::max(max_energy_err, err);
         if (err > kEnergyBlowUp && !energy_blowup) energy_blowup = err;
       }
@@ -831,7 +853,8 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
                  // and the heat of shocks and artificial viscosity)
                  {"internal_shear_elastic_J", en.shear_elastic},
                  {"internal_volumetric_and_heat_J", en.internal - en.shear_elastic - en.plastic},
-                 {"relative_error", e_scale > 0 ? std::abs(en.total() - e0_total) / e_scale : 0.0},
+                 {"relative_error", e_scale > 0 ? energy_error(en, created_is_exact()) / e_scale : 0.0},
+                 {"created_exact", created_is_exact()},
                  {"max_relative_error", max_energy_err},
                  // What each boundary term did: the grips' work on the bodies, the contact's
                  // work from them, and the energy created (Energies::created: the contact's

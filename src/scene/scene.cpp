@@ -315,13 +315,15 @@ json preset_options(const std::string& preset, bool axisymmetric) {
                            {"failed_shear_correction", "balsara"}}},
             {"contact", {{"formulation", "signed_gap"}}},
             {"time", {{"cfl", 0.3}}}};
-  // "fast": the cubic spline with plain sums at 1.5 times the paper's CFL factor (0.6 ran the
-  // rods unstable at h = 0.4 mm in the area-weighted formulation, limited by viscosity)
-  return {{"kernel", {{"type", "cubic_spline"}, {"gradient_correction", "none"}, {"axis_correction", "none"}}},
+  // "fast": the paper's kernel and sums with the signed gap at twice the paper's CFL factor (the
+  // ring kernel's rods are stable to 1.6, docs/stability.md; the area-weighted cubic spline with
+  // plain sums ran Hertz unstable next to the axis at 0.45 and the rods at 0.6)
+  return {{"kernel", {{"type", axisymmetric ? "gaussian_ring" : "cubic_spline"}, {"cutoff", 2.0},
+                      {"gradient_correction", "none"}, {"axis_correction", "none"}}},
           {"viscosity", {{"alpha", 1.0}, {"beta", 1.0}, {"shear_correction", "none"},
                          {"failed_shear_correction", "balsara"}}},
           {"contact", {{"formulation", "signed_gap"}}},
-          {"time", {{"cfl", 0.45}}}};
+          {"time", {{"cfl", 0.6}}}};
 }
 
 namespace {

@@ -51,6 +51,9 @@ struct Energies {
   double plastic = 0.0;  // plastic work so far (part of `internal`)
   double shear_elastic = 0.0;  // Σ V S:S/(4G): recoverable deviatoric strain energy (part of `internal`)
   double total() const { return kinetic + internal + contact + damped + wall - grip; }
+  // The same with the contact's tallied work in place of its springs and dashpot: constant but
+  // for the integrator's error (total() − closed_total() = contact_created()).
+  double closed_total() const { return kinetic + internal + contact_initial + contact_work + wall - grip; }
   // The energy the contact has made (> 0) or lost without its dashpot (< 0), J.
   double contact_created() const { return contact - contact_initial + damped - contact_work; }
   // Energy created by the contact and the walls (their positive parts), J: what warns.
