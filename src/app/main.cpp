@@ -158,7 +158,8 @@ int main(int argc, char** argv) {
       "validation.md ranks the presets by their worst |relative error| over every referenced check (a run\n"
       "not completed or unhealthy counts as unbounded) with their cost against the paper preset's, and\n"
       "names the recommended default: the smallest worst error at no more than 2x the paper's cost.\n"
-      "Exit 0 when every run completed healthy, 1 otherwise (docs/accuracy.md, the validation matrix).");
+      "Exit 0 when every run completed healthy, 1 when all completed but some are unhealthy, 3 when a run\n"
+      "did not complete (docs/accuracy.md, the validation matrix).");
 
 #ifdef CSPH_HAVE_RENDER
   csph::render::add_commands(app);

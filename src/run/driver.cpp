@@ -26,6 +26,7 @@
 #include "physics/contact.h"
 #include "physics/pair_kernels.h"
 #include "run/checks.h"
+#include "run/dt_watch.h"
 #include "run/perforation.h"
 #include "scene/json_reader.h"
 #include "sim/fields.h"
@@ -56,47 +57,6 @@ std::string clock_text(double s) {
     std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
   return buf;
 }
-
-// A CFL step that falls below a tenth of the median of the last kDtWindow steps has collapsed:
-// the run reports when, by how much, the criterion and the particle that set it (its body, where,
-// whether it had failed), and warns.
-constexpr int kDtWindow = 64;
-constexpr double kDtCollapse = 10.0;
-struct DtWatch {
-  std::array<double, kDtWindow> ring{};
-  int count = 0;
-  double worst_ratio = 0.0;  // median / dt at the worst collapse (0: none)
-  nlohmann::json worst;      // its report
-  // The step just taken; returns true on a new worst collapse.
-  bool add(const StepLimit& lim, const Simulation& sim) {
-    bool collapsed = false;
-    if (count >= kDtWindow / 2) {
-      std::array<double, kDtWindow> w = ring;
-      const int n = std::min(count, kDtWindow);
-      std::nth_element(w.begin(), w.begin() + n / 2, w.begin() + n);
-      const double median = w[n / 2];
-      const double ratio = median / lim.dt;
-      if (ratio > kDtCollapse && ratio > worst_ratio) {
-        worst_ratio = ratio;
-        const auto& ps = sim.particles();
-        const int i = lim.particle;
-        worst = {{"time_s", sim.time()}, {"step", sim.step()}, {"dt_s", lim.dt}, {"median_dt_s", median},
-                 {"limited_by", lim.reason}};
-        if (i >= 0 && std::size_t(i) < ps.size()) {
-          worst["particle"] = i;
-          worst["body"] = sim.scene().bodies[ps.body[i]].name;
-          worst["at_m"] = {ps.x[i][0], ps.x[i][1]};
-          worst["failed"] = bool(ps.failed[i]);
-          worst["speed_mps"] = ps.v[i].norm();
-        }
-        collapsed = true;
-      }
-    }
-    ring[count % kDtWindow] = lim.dt;
-    ++count;
-    return collapsed;
-  }
-};
 
 // Mid-contact, the signed gap's and the paper's springs' energy is an estimate good to this
 // share of itself (measured 10 % in Hertz; created_counted).
@@ -727,6 +687,7 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   double next_perforation_test = sim.time(), settled_at = -1.0;  // settled_at < 0: not settled
   bool ended_early = false;
   DtWatch dt_watch;
+  json dt_collapse;  // the worst collapse's report (run/dt_watch.h)
   while (sim.time() < t_end * (1.0 - 1e-12) && (scene.max_steps == 0 || sim.step() < scene.max_steps)) {
     share_cores();
     const auto step_t0 = std::chrono::steady_clock::now();
@@ -735,7 +696,19 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
     stall.add_step(std::chrono::duration<double>(std::chrono::steady_clock::now() - step_t0).count(),
                    OutputStall::thread_cpu_s() - step_cpu0);
     ++reasons[lim.reason];
-    if (!scene.dt_s) dt_watch.add(lim, sim);
+    if (!scene.dt_s && dt_watch.add(lim.dt)) {  // a new worst collapse: what set it
+      const auto& ps = sim.particles();
+      const int i = lim.particle;
+      dt_collapse = {{"time_s", sim.time()}, {"step", sim.step()}, {"dt_s", lim.dt},
+                     {"median_dt_s", dt_watch.worst_median}, {"limited_by", lim.reason}};
+      if (i >= 0 && std::size_t(i) < ps.size()) {
+        dt_collapse["particle"] = i;
+        dt_collapse["body"] = scene.bodies[ps.body[i]].name;
+        dt_collapse["at_m"] = {ps.x[i][0], ps.x[i][1]};
+        dt_collapse["failed"] = bool(ps.failed[i]);
+        dt_collapse["speed_mps"] = ps.v[i].norm();
+      }
+    }
     if ((bad = sim.check())) {
       res.status = "unstable";
       res.exit_code = 3;
@@ -879,14 +852,14 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   s["momentum_z_kgmps"] = {{"final", sim.momentum_z()}, {"abs_sum", sim.abs_momentum_z()}};
   s["time_step"] = {{"last_s", sim.last_limit().dt}, {"limited_by", reasons}};
   if (dt_watch.worst_ratio > 0.0) {
-    const json& c = dt_watch.worst;
+    const json& c = dt_collapse;
     s["time_step"]["collapse"] = c;
     char w[700];
     std::snprintf(w, sizeof w,
                   "the time step collapsed to %.3g s at t = %.4g s (step %ld), %.0fx below the median %.3g s of "
                   "the %d steps before, limited by %s%s%s%s (time_step.collapse in summary.json).",
                   c["dt_s"].get<double>(), c["time_s"].get<double>(), c["step"].get<long>(), dt_watch.worst_ratio,
-                  c["median_dt_s"].get<double>(), kDtWindow, c["limited_by"].get<std::string>().c_str(),
+                  c["median_dt_s"].get<double>(), DtWatch::kWindow, c["limited_by"].get<std::string>().c_str(),
                   c.contains("particle") ? (" at particle " + std::to_string(c["particle"].get<int>()) + " of body \"" +
                                             c["body"].get<std::string>() + "\"").c_str()
                                          : "",

@@ -300,30 +300,27 @@ const std::vector<std::string>& preset_names() {
 }
 
 json preset_options(const std::string& preset, bool axisymmetric) {
-  if (preset == "paper")  // Seo, Min & Lee (2008): the ring kernel cut at 2h (plane strain: the
-                          // cubic spline), plain sums, α = β = 1 everywhere, the paper's penalty
-    return {{"kernel", {{"type", axisymmetric ? "gaussian_ring" : "cubic_spline"}, {"cutoff", 2.0},
-                        {"gradient_correction", "none"}, {"axis_correction", "none"}}},
-            {"viscosity", {{"alpha", 1.0}, {"beta", 1.0}, {"shear_correction", "none"},
-                           {"failed_shear_correction", "none"}}},
-            {"contact", {{"formulation", "paper"}}},
-            {"time", {{"cfl", 0.3}}}};
+  // Seo, Min & Lee (2008): the ring kernel cut at 2h (plane strain: the cubic spline), plain sums.
+  const json paper_kernel = {{"type", axisymmetric ? "gaussian_ring" : "cubic_spline"}, {"cutoff", 2.0},
+                             {"gradient_correction", "none"}, {"axis_correction", "none"}};
+  // α = β = 1; `failed_shear` "balsara": no viscous shear in failed material.
+  auto viscosity = [](const char* failed_shear) {
+    return json{{"alpha", 1.0}, {"beta", 1.0}, {"shear_correction", "none"}, {"failed_shear_correction", failed_shear}};
+  };
+  auto options = [](json kernel, json viscosity, const char* formulation, double cfl) {
+    return json{{"kernel", std::move(kernel)}, {"viscosity", std::move(viscosity)},
+                {"contact", {{"formulation", formulation}}}, {"time", {{"cfl", cfl}}}};
+  };
+  if (preset == "paper")  // the paper's method: its kernel, α = β = 1 everywhere, its penalty
+    return options(paper_kernel, viscosity("none"), "paper", 0.3);
   if (preset == "accurate")  // Wendland C2 with the normalized gradient (area-weighted in
                              // axisymmetry), no viscous shear in failed material, the signed gap
-    return {{"kernel", {{"type", "wendland_c2"}, {"gradient_correction", "normalized"}, {"axis_correction", "none"}}},
-            {"viscosity", {{"alpha", 1.0}, {"beta", 1.0}, {"shear_correction", "none"},
-                           {"failed_shear_correction", "balsara"}}},
-            {"contact", {{"formulation", "signed_gap"}}},
-            {"time", {{"cfl", 0.3}}}};
+    return options({{"type", "wendland_c2"}, {"gradient_correction", "normalized"}, {"axis_correction", "none"}},
+                   viscosity("balsara"), "signed_gap", 0.3);
   // "fast": the paper's kernel and sums with the signed gap at twice the paper's CFL factor (the
   // ring kernel's rods are stable to 1.6, docs/stability.md; the area-weighted cubic spline with
   // plain sums ran Hertz unstable next to the axis at 0.45 and the rods at 0.6)
-  return {{"kernel", {{"type", axisymmetric ? "gaussian_ring" : "cubic_spline"}, {"cutoff", 2.0},
-                      {"gradient_correction", "none"}, {"axis_correction", "none"}}},
-          {"viscosity", {{"alpha", 1.0}, {"beta", 1.0}, {"shear_correction", "none"},
-                         {"failed_shear_correction", "balsara"}}},
-          {"contact", {{"formulation", "signed_gap"}}},
-          {"time", {{"cfl", 0.6}}}};
+  return options(paper_kernel, viscosity("balsara"), "signed_gap", 0.6);
 }
 
 namespace {

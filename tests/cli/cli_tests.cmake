@@ -81,25 +81,35 @@ math(EXPR count "${count} + 2")
 # 787 %"). Tolerance: 1 % at every history row, the bound a stable run keeps (docs/stability.md;
 # measured 2.3e-4 at most, 4e-6 at the end); the grips must have put in more than the initial
 # energy (measured 46 times it), or the test would not test their term.
-set(pb ${WORK}/pulled_bar)
-execute_process(COMMAND ${CSPH} run ${SRC}/tests/cli/scenes/pulled_bar.json --out ${pb} --quiet
-                RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(EXISTS ${pb}/summary.json)
-  file(READ ${pb}/summary.json summary)
-  string(JSON pb_status GET "${summary}" status)
-  string(JSON pb_err GET "${summary}" energy max_relative_error)
-  string(JSON pb_grip GET "${summary}" energy grip_work_J)
-  string(JSON pb_e0 GET "${summary}" energy initial_J)
-  if(NOT rc EQUAL 0 OR NOT pb_status STREQUAL "completed" OR pb_err GREATER_EQUAL 0.01 OR
+# run_summary(NAME SCENE): runs SCENE into WORK/NAME; sets NAME_rc, NAME_err (stderr) and
+# NAME_summary (summary.json's text, empty when the run wrote none: an error is reported).
+function(run_summary name scene)
+  execute_process(COMMAND ${CSPH} run ${scene} --out ${WORK}/${name} --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+  set(summary "")
+  if(EXISTS ${WORK}/${name}/summary.json)
+    file(READ ${WORK}/${name}/summary.json summary)
+  else()
+    message(SEND_ERROR "${name}: no summary.json (${rc}): ${err}")
+  endif()
+  set(${name}_rc ${rc} PARENT_SCOPE)
+  set(${name}_err "${err}" PARENT_SCOPE)
+  set(${name}_summary "${summary}" PARENT_SCOPE)
+endfunction()
+
+run_summary(pulled_bar ${SRC}/tests/cli/scenes/pulled_bar.json)
+if(NOT pulled_bar_summary STREQUAL "")
+  string(JSON pb_status GET "${pulled_bar_summary}" status)
+  string(JSON pb_err GET "${pulled_bar_summary}" energy max_relative_error)
+  string(JSON pb_grip GET "${pulled_bar_summary}" energy grip_work_J)
+  string(JSON pb_e0 GET "${pulled_bar_summary}" energy initial_J)
+  if(NOT pulled_bar_rc EQUAL 0 OR NOT pb_status STREQUAL "completed" OR pb_err GREATER_EQUAL 0.01 OR
      NOT pb_grip GREATER pb_e0)
     message(SEND_ERROR "pulled bar: expected a completed run with its energy closed to 1 % and the grips' work "
-                       "above the initial energy, got rc ${rc}, status ${pb_status}, max_relative_error ${pb_err}, "
-                       "grip work ${pb_grip} J, initial ${pb_e0} J: ${err}")
+                       "above the initial energy, got rc ${pulled_bar_rc}, status ${pb_status}, max_relative_error "
+                       "${pb_err}, grip work ${pb_grip} J, initial ${pb_e0} J: ${pulled_bar_err}")
   else()
     message(STATUS "ok   pulled bar: energy error ${pb_err} at most, grips' work ${pb_grip} J (initial ${pb_e0} J)")
   endif()
-else()
-  message(SEND_ERROR "pulled bar: no summary.json (${rc}): ${err}")
 endif()
 
 # A contact that creates energy warns and counts (tests/cli/scenes/pressed_slide.json: the
@@ -109,24 +119,20 @@ endif()
 # springs' energy was inferred from the balance). The colour potential on the same slide:
 # -0.45 J (tests/cases/contact_test.cpp). Checked: the warning names the formulation, and the
 # created share past 1 % is in relative_error.
-set(sl ${WORK}/pressed_slide)
-execute_process(COMMAND ${CSPH} run ${SRC}/tests/cli/scenes/pressed_slide.json --out ${sl} --quiet
-                RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(EXISTS ${sl}/summary.json)
-  file(READ ${sl}/summary.json summary)
-  string(JSON sl_created GET "${summary}" energy created_relative)
-  string(JSON sl_err GET "${summary}" energy relative_error)
-  string(FIND "${err}" "the contact created energy" wpos)
-  string(FIND "${err}" "contact.formulation \"signed_gap\"" fpos)
-  if(NOT rc EQUAL 0 OR wpos EQUAL -1 OR fpos EQUAL -1 OR NOT sl_created GREATER 0.01 OR sl_err LESS sl_created)
+run_summary(pressed_slide ${SRC}/tests/cli/scenes/pressed_slide.json)
+if(NOT pressed_slide_summary STREQUAL "")
+  string(JSON sl_created GET "${pressed_slide_summary}" energy created_relative)
+  string(JSON sl_err GET "${pressed_slide_summary}" energy relative_error)
+  string(FIND "${pressed_slide_err}" "the contact created energy" wpos)
+  string(FIND "${pressed_slide_err}" "contact.formulation \"signed_gap\"" fpos)
+  if(NOT pressed_slide_rc EQUAL 0 OR wpos EQUAL -1 OR fpos EQUAL -1 OR NOT sl_created GREATER 0.01 OR
+     sl_err LESS sl_created)
     message(SEND_ERROR "pressed slide: expected a warning of the energy the contact created, naming "
-                       "\"signed_gap\", and relative_error to count it; got rc ${rc}, created ${sl_created}, "
-                       "relative_error ${sl_err}: ${err}")
+                       "\"signed_gap\", and relative_error to count it; got rc ${pressed_slide_rc}, created "
+                       "${sl_created}, relative_error ${sl_err}: ${pressed_slide_err}")
   else()
     message(STATUS "ok   pressed slide: created ${sl_created} of the initial energy, relative_error ${sl_err}")
   endif()
-else()
-  message(SEND_ERROR "pressed slide: no summary.json (${rc}): ${err}")
 endif()
 
 # Restart: a directory without checkpoints, and --set of a key a restart may not change.
