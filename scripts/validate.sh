@@ -2,12 +2,13 @@
 # The validation matrix at its full size (configs/validation/matrix.json), and the tables and
 # figure the docs show, regenerated from its output (never typed): docs/validation_matrix.md and
 # media/validation_matrix.png. Usage: bash scripts/validate.sh [--jobs N] [--cases a,b] (the
-# arguments go to csph validate). Runs in runs/validate/ (removed first). Hours on 2 cores at
+# arguments go to csph validate). Runs in runs/validate/ (removed first, unless --reuse). Hours on 2 cores at
 # the full size; `csph validate --quick --out DIR` is the seconds-a-run smoke test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/csph ] || bash scripts/build.sh
-rm -rf runs/validate
+# --reuse (passed on to csph validate): gather the studies runs/validate/ holds, run the rest.
+case " $* " in *" --reuse "*) ;; *) rm -rf runs/validate ;; esac
 rc=0
 ./build/csph validate --out runs/validate "$@" || rc=$?
 {

@@ -129,13 +129,14 @@ struct Row {
 }  // namespace
 
 int validate_main(const std::string& matrix_path, bool quick, const std::string& out_dir,
-                  const std::vector<std::string>& only, int jobs, bool quiet) {
+                  const std::vector<std::string>& only, int jobs, bool quiet, bool reuse) {
   const Matrix m = read_matrix(matrix_path, quick, only);
   if (m.cases.empty()) throw csph::SceneError(matrix_path + ": expected at least one case");
   const fs::path dir(out_dir);
   std::error_code ec;
-  if (fs::exists(dir, ec) && !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
-    throw csph::IoError(out_dir + ": exists and is not an empty directory; the matrix needs a new or empty one");
+  if (!reuse && fs::exists(dir, ec) && !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
+    throw csph::IoError(out_dir + ": exists and is not an empty directory; the matrix needs a new or empty one "
+                                  "(or --reuse to gather the studies already in it)");
   fs::create_directories(dir, ec);
   if (ec) throw csph::IoError(out_dir + ": cannot create the output directory (" + ec.message() + ")");
 
@@ -145,8 +146,10 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
   for (const Case& c : m.cases) {
     if (!quiet) std::fprintf(stderr, "csph validate: %s (%s)\n", c.name.c_str(), c.what.c_str());
     const fs::path cdir = dir / c.name;
-    const int rc = study_main(c.scene, {vary}, c.sets, cdir.string(), jobs, true, "png");
-    if (rc != 0 && rc != 1) return rc;  // interrupted
+    if (!(reuse && fs::exists(cdir / "study.csv", ec))) {
+      const int rc = study_main(c.scene, {vary}, c.sets, cdir.string(), jobs, true, "png");
+      if (rc != 0 && rc != 1) return rc;  // interrupted
+    }
     const csph::TextCsv study = csph::read_text_csv((cdir / "study.csv").string());
     const long kr = study.column("run"), kp = study.column("preset"), ks = study.column("status"),
                kh = study.column("health"), kn = study.column("particles"), kt = study.column("steps"),
@@ -209,8 +212,9 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
   // Per preset: the worst error over the matrix, its case, the cost.
   struct Total {
     double worst = 0.0, particle_steps = 0.0, wall_s = 0.0;
+    double worst_finite = 0.0;  // over the cases with a bounded error
     std::string worst_case;
-    int unhealthy = 0, runs = 0;
+    int unhealthy = 0, runs = 0, unbounded = 0;
   };
   std::map<std::string, Total> totals;
   for (const Row& r : rows) {
@@ -223,10 +227,17 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
       t.worst = r.worst;
       t.worst_case = r.case_name;
     }
+    if (std::isinf(r.worst)) ++t.unbounded;
+    else if (std::isfinite(r.worst)) t.worst_finite = std::max(t.worst_finite, r.worst);
   }
+  // Ranked by the worst error; where that is unbounded for several, by how many cases are
+  // unbounded, then by the worst bounded error.
   std::vector<std::string> order = m.presets;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](const std::string& a, const std::string& b) { return totals[a].worst < totals[b].worst; });
+  std::stable_sort(order.begin(), order.end(), [&](const std::string& a, const std::string& b) {
+    const Total &x = totals[a], &y = totals[b];
+    if (x.unbounded != y.unbounded) return x.unbounded < y.unbounded;
+    return x.worst_finite < y.worst_finite;
+  });
   const double paper_cost = totals.count("paper") ? totals["paper"].particle_steps : NAN;
   // The recommended default: the smallest worst-case error at no more than twice the paper
   // preset's particle-steps (issue 33).
@@ -240,16 +251,20 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
   std::ostringstream md;
   md << "# Validation matrix (" << (quick ? "quick" : "full") << " size)\n\n"
      << "Made by `csph validate" << (quick ? " --quick" : "") << "` from " << matrix_path
-     << ". Worst |relative error| over each preset's referenced checks (a run that did not complete or "
-        "failed its health counts as unbounded, ∞); cost in particle-steps, and against the paper preset's.\n\n"
-     << "| preset | worst error | in | unhealthy runs | particle-steps | × paper | wall s |\n|---|---|---|---|---|---|---|\n";
+     << ". Worst |relative error| over each preset's referenced checks (a run that did not complete, "
+        "failed its health or gave no value for a referenced check counts as unbounded, ∞); the presets "
+        "ranked by it, then by how many cases are unbounded and the worst bounded error; cost in "
+        "particle-steps, and against the paper preset's.\n\n"
+     << "| preset | worst error | in | cases unbounded | worst bounded error | unhealthy runs | particle-steps | × paper | wall s |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& p : order) {
     const Total& t = totals[p];
     char line[512];
-    std::snprintf(line, sizeof line, "| %s%s | %s | %s | %d of %d | %.3g | %.2f | %.1f |\n", p.c_str(),
+    std::snprintf(line, sizeof line, "| %s%s | %s | %s | %d | %s | %d of %d | %.3g | %.2f | %.1f |\n", p.c_str(),
                   p == best ? " (recommended)" : "", std::isfinite(t.worst) ? percent(t.worst).c_str() : "∞",
-                  t.worst_case.c_str(), t.unhealthy, t.runs, t.particle_steps,
-                  std::isfinite(paper_cost) && paper_cost > 0 ? t.particle_steps / paper_cost : NAN, t.wall_s);
+                  t.worst_case.c_str(), t.unbounded, percent(t.worst_finite).c_str(), t.unhealthy, t.runs,
+                  t.particle_steps, std::isfinite(paper_cost) && paper_cost > 0 ? t.particle_steps / paper_cost : NAN,
+                  t.wall_s);
     md << line;
   }
   md << "\nRecommended default (the smallest worst-case error at no more than 2× the paper preset's cost): **"

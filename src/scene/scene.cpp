@@ -295,7 +295,7 @@ CheckDesc parse_check(const JsonNode& n, const SceneDesc& sc) {
 // switches, contact formulation, CFL — and none of the physics (materials, bodies, contact
 // method, friction). A key the scene gives wins over its preset's.
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names{"paper", "accurate", "fast"};
+  static const std::vector<std::string> names{"paper", "accurate", "robust", "fast"};
   return names;
 }
 
@@ -317,6 +317,13 @@ json preset_options(const std::string& preset, bool axisymmetric) {
                              // axisymmetry), no viscous shear in failed material, the signed gap
     return options({{"type", "wendland_c2"}, {"gradient_correction", "normalized"}, {"axis_correction", "none"}},
                    viscosity("balsara"), "signed_gap", 0.3);
+  if (preset == "robust")  // the perforation scenes' numerics: the paper's kernel with the
+                           // normalized gradient, no viscous shear in failed material, the contact
+                           // that cannot make energy (the ring kernel at 3h with the axis
+                           // correction was tried first: 5 of the matrix's 8 cases went unstable)
+    return options({{"type", axisymmetric ? "gaussian_ring" : "cubic_spline"}, {"cutoff", 2.0},
+                    {"gradient_correction", "normalized"}, {"axis_correction", "none"}},
+                   viscosity("balsara"), "colour_potential", 0.3);
   // "fast": the paper's kernel and sums with the signed gap at twice the paper's CFL factor (the
   // ring kernel's rods are stable to 1.6, docs/stability.md; the area-weighted cubic spline with
   // plain sums ran Hertz unstable next to the axis at 0.45 and the rods at 0.6)
@@ -334,7 +341,7 @@ json with_preset(const json& doc, const std::string& file) {
     const json& p = doc["preset"];
     const auto& names = preset_names();
     if (!p.is_string() || std::find(names.begin(), names.end(), p.get<std::string>()) == names.end())
-      throw SceneError(file + ": preset: expected one of \"paper\", \"accurate\", \"fast\", got " + p.dump());
+      throw SceneError(file + ": preset: expected one of \"paper\", \"accurate\", \"robust\", \"fast\", got " + p.dump());
     preset = p.get<std::string>();
   }
   const bool axi = !doc.contains("geometry") || doc["geometry"] == "axisymmetric";
@@ -346,10 +353,20 @@ json with_preset(const json& doc, const std::string& file) {
     if (block == "time" && !out.contains(block)) continue;          // required: the reader names it
     json& dst = out[block];
     if (dst.is_null()) dst = json::object();
+    // The kernel the scene will run: its own type, else the preset's.
+    const json ring = "gaussian_ring";
+    const bool ring_kernel = block == "kernel" && (dst.contains("type") ? dst["type"] == ring : keys.value("type", json()) == ring);
     for (const auto& [key, value] : keys.items()) {
       if (dst.contains(key)) continue;
       if (block == "time" && key == "cfl" && dst.contains("dt_s") && !dst["dt_s"].is_null()) continue;
-      if (block == "kernel" && key == "cutoff" && !(dst.contains("type") && dst["type"] == "gaussian_ring")) continue;
+      // The cut-off and the axis correction are the ring kernel's: not on a compact kernel.
+      if (block == "kernel" && (key == "cutoff" || key == "axis_correction") && !ring_kernel) continue;
+      // The colour potential has no friction: a scene with friction keeps the signed gap.
+      if (block == "contact" && key == "formulation" && value == "colour_potential" && dst.contains("friction") &&
+          dst["friction"].is_number() && dst["friction"].get<double>() > 0.0) {
+        dst[key] = "signed_gap";
+        continue;
+      }
       dst[key] = value;
     }
   }

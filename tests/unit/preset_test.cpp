@@ -45,6 +45,19 @@ TEST_CASE("presets: each sets the numerical options of its table (docs/scene.md)
   CHECK(accurate.gradient_correction == "normalized");
   CHECK(accurate.contact.formulation == "signed_gap");
   CHECK(accurate.visc_failed_shear_correction == "balsara");
+  const SceneDesc robust = parse_scene(rods({{"preset", "robust"}}), "r.json");
+  CHECK(robust.kernel == "gaussian_ring");
+  CHECK(robust.kernel_cutoff == 2.0);
+  CHECK(robust.gradient_correction == "normalized");
+  CHECK(robust.axis_correction == "none");
+  CHECK(robust.contact.formulation == "colour_potential");
+  // With friction the colour potential (frictionless) gives way to the signed gap.
+  CHECK(parse_scene(rods({{"preset", "robust"}, {"contact", {{"friction", 0.2}}}}), "r.json").contact.formulation ==
+        "signed_gap");
+  // On a compact kernel the scene chose, no ring-kernel options.
+  const SceneDesc compact = parse_scene(rods({{"preset", "paper"}, {"kernel", {{"type", "wendland_c2"}}}}), "r.json");
+  CHECK(compact.axis_correction == "none");
+  CHECK(compact.resolved["kernel"].value("axis_correction", std::string("none")) == "none");
   const SceneDesc fast = parse_scene(rods({{"preset", "fast"}}), "f.json");
   CHECK(fast.kernel == "gaussian_ring");
   CHECK(fast.contact.formulation == "signed_gap");
