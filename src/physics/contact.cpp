@@ -164,11 +164,12 @@ namespace {
 struct HalfPlaneColour {
   static constexpr int kN = 801;
   std::vector<double> c;  // c[k] at u = −2 + 4k/(kN − 1)
-  // gaussian_ring: the ring kernel's colour of a half-space, Σ V_j W_c with the ring kernel cut
-  // at a meridian distance of 2h, far from the axis (r ≫ h): there the ring kernel is the 3D
-  // Gaussian spread along the ring, so the sum over the half-space of the rings within 2h is
-  // that of the plane Gaussian e^{−ρ²}/π cut at ρ = 2: L(z) = e^{−z²} erf(√(4 − z²))/√π, and
-  // c(u) = ∫_{−2}^{−u} L dz, not normalised (deep inside, c → 1 − e^{−4}, as the lattice sum).
+  // gaussian_ring: the colour-potential kernel's colour of a half-space in axisymmetry, Σ V_j W_s
+  // with the shifted ring kernel (kernel/gaussian_ring.h: ColourRing, cut at a meridian distance
+  // of 2h), far from the axis (r ≫ h): there it is the plane kernel G(ρ²)/(π n_c) spread along the
+  // ring, G(t) = e^{−t} − e^{−4}(5 − t), n_c = 1 − 13 e^{−4}, so that the sum over the half-space
+  // is L(z) = ∫ G(x² + z²) dx/(π n_c) = [√π e^{−z²} erf(a) − e^{−4}(2a(5 − z²) − 2a³/3)]/(π n_c),
+  // a = √(4 − z²), and c(u) = ∫_{−2}^{−u} L dz (deep inside c → 1, as the kernel's own sum).
   explicit HalfPlaneColour(bool gaussian_ring = false) : c(kN) {
     const CubicSpline2D w{1.0};
     // L(z) = ∫ W(√(x² + z²)) dx, Simpson over x ∈ [−2, 2]; then c(u) = ∫_{−2}^{−u} L(z) dz.
@@ -182,17 +183,23 @@ struct HalfPlaneColour {
       }
       return sum * (4.0 / m) / 3.0;
     };
+    auto ring_line = [](double z) {
+      const double tc = 4.0, a = std::sqrt(std::max(0.0, tc - z * z));
+      const double shifted = std::sqrt(M_PI) * std::exp(-z * z) * std::erf(a) -
+                             std::exp(-tc) * (2.0 * a * (1.0 + tc - z * z) - 2.0 * a * a * a / 3.0);
+      return shifted / (M_PI * ColourRing::plane_mass(tc));
+    };
     std::vector<double> L(kN);
     for (int k = 0; k < kN; ++k) {
       const double z = -2.0 + 4.0 * k / (kN - 1);
-      L[k] = gaussian_ring ? std::exp(-z * z) * std::erf(std::sqrt(std::max(0.0, 4.0 - z * z))) / std::sqrt(M_PI)
-                           : line(z);
+      L[k] = gaussian_ring ? ring_line(z) : line(z);
     }
-    // c at u_k = ∫ over z from −2 to −u_k = ∫ over z from −2 to u_{kN−1−k}: cumulative trapezoid.
+    // c at u_k = ∫ over z from −2 to −u_k = ∫ over z from −2 to u_{kN−1−k}: cumulative trapezoid,
+    // normalised by its own total (the quadrature's 1e-5 off 1).
     std::vector<double> cum(kN, 0.0);
     const double dz = 4.0 / (kN - 1);
     for (int k = 1; k < kN; ++k) cum[k] = cum[k - 1] + 0.5 * dz * (L[k - 1] + L[k]);
-    for (int k = 0; k < kN; ++k) c[k] = cum[kN - 1 - k] / (gaussian_ring ? 1.0 : cum[kN - 1]);
+    for (int k = 0; k < kN; ++k) c[k] = cum[kN - 1 - k] / cum[kN - 1];
   }
   // u with c(u) = colour (c is decreasing in u), by bisection on the table.
   double height(double colour) const { return height_slope(colour).first; }
@@ -494,9 +501,11 @@ void Contact::potential_forces(const ParticleSet& ps) {
   // contact.formulation "colour_potential" (contact.h): each particle i near another body B has
   // the energy U_iB = ½ (K/2) δ_i² A_i/d0, δ_i = d_i/2 − s(c_B(x_i)) its surface's depth past B's
   // surface read from B's colour at x_i, A_i = V_i/d_i its face. The forces are −∂U/∂x of every
-  // particle whose position enters c_B(x_i): central pair forces, so momentum (and, in plane
-  // strain, angular momentum) hold to round-off and the springs can store energy, never make it.
-  // The rate term ½ Z* δ̇_i acts along the same gradient: its power is −½ Z* A_i δ̇_i² ≤ 0.
+  // particle whose position enters U_iB: through c_B, and through the colour-weighted means of B's
+  // modulus and spacing in K and d0. Pair forces, so momentum (and, in plane strain, angular
+  // momentum) hold to round-off, and with the particles' own parameters (ρ, c, m, d) held still
+  // the forces are the exact gradient of Σ U (tests/unit/colour_potential_test.cpp).
+  // The rate term ½ Z* δ̇_i acts along ∇c: its power is −½ Z* A_i δ̇_i² ≤ 0.
   const int m = int(near_.size());
   const int nb = int(E_.size());
   const bool axi = geometry_ == Geometry::axisymmetric;
@@ -506,12 +515,13 @@ void Contact::potential_forces(const ParticleSet& ps) {
   const bool p_wave = opt_.stiffness_coefficient == "p_wave";
   const bool youngs = opt_.stiffness_coefficient == "youngs";
   // The colour's kernel and volumes: plane strain the 2D cubic spline over areas m/ρ per unit
-  // depth; axisymmetric the ring kernel (cut at 2h) over the rings' volumes m/ρ, so that a
-  // ring's share of a force follows its volume (with meridian areas m/(2πρr) and images, the
-  // light rings next to the axis took the same force as the outer ones and were crushed onto
-  // it: a blunt projectile at 250 m/s, h = 0.6 mm, threw a plate particle up at 1,450 m/s).
-  // Kern: W_ij and −∇_i W_ij, −∇_j W_ij (ring kernel: −g (r_i − r_j q1, z_ij), −g (r_j − r_i q1, −z_ij)).
-  const GaussianRing ring{h_, 2.0};
+  // depth; axisymmetric the shifted ring kernel (kernel/gaussian_ring.h: ColourRing, cut at 2h,
+  // it and its gradient zero there) over the rings' volumes m/ρ, so that a ring's share of a
+  // force follows its volume (with meridian areas m/(2πρr) and images, the light rings next to
+  // the axis took the same force as the outer ones and were crushed onto it: a blunt projectile
+  // at 250 m/s, h = 0.6 mm, threw a plate particle up at 1,450 m/s).
+  // Kern: W_ij and −∇_i W_ij, −∇_j W_ij.
+  const ColourRing ring{h_, 2.0};
   const double reach2 = 4.0 * h_ * h_;
   struct Kern {
     double w = 0.0;
@@ -523,11 +533,10 @@ void Contact::potential_forces(const ParticleSet& ps) {
     const double dist2 = d.squaredNorm();
     if (!(dist2 < reach2)) return k;
     if (axi) {
-      const double ri = ps.x[i][0], rj = ps.x[j][0];
-      const PairKernel pk = ring.eval(ri, rj, dist2);
-      k.w = pk.w;
-      k.ei = Vec2(pk.g * (ri - rj * pk.q1), pk.g * d[1]);
-      k.ej = Vec2(pk.g * (rj - ri * pk.q1), -pk.g * d[1]);
+      const ColourRing::Eval e = ring.eval(ps.x[i][0], ps.x[j][0], d[1]);
+      k.w = e.w;
+      k.ei = Vec2(-e.dri, -e.dz);
+      k.ej = Vec2(-e.drj, e.dz);
     } else {
       const double dist = std::sqrt(dist2);
       k.w = w.value(dist);
@@ -537,6 +546,8 @@ void Contact::potential_forces(const ParticleSet& ps) {
     return k;
   };
   auto vol = [&](int j) { return ps.m[j] / ps.rho[j]; };
+  // A particle's modulus in K (the signed gap's: ρc² of its state, or its body's E).
+  auto modulus = [&](int j) { return p_wave ? ps.rho[j] * ps.cs[j] * ps.cs[j] : youngs ? E_[ps.body[j]] : 0.0; };
   const HalfPlaneColour& table = axi ? half_space_ring_colour() : half_plane_colour();
   // Past one h of depth (u < −1) the table's u(c) flattens (c → 1, du/dc → −∞ with the noise of a
   // disordered lattice): δ(c) goes on linearly with the slope at u = −1, still a continuous
@@ -545,12 +556,19 @@ void Contact::potential_forces(const ParticleSet& ps) {
   const double c_cl = table.c[kCl];
   const double s_cl = -4.0 / ((HalfPlaneColour::kN - 1) * (table.c[kCl] - table.c[kCl + 1]));
 
-  phi_.assign(std::size_t(ps.size()) * nb, 0.0);
-  kown_.assign(phi_.size(), 0.0);
-  cown_.assign(phi_.size(), 0.0);
-  gabs_.assign(phi_.size(), 0.0);
-  // Pass 1: per particle and other body, the colour c, its gradient and rate, the depth δ and
-  // φ = ∂U/∂c (spring and rate term, never attractive).
+  const std::size_t slots = std::size_t(ps.size()) * nb;
+  phi_.assign(slots, 0.0);
+  psi_.assign(slots, 0.0);
+  chi_.assign(slots, 0.0);
+  kbar_.assign(slots, 0.0);
+  dbar_.assign(slots, 0.0);
+  kown_.assign(slots, 0.0);
+  cown_.assign(slots, 0.0);
+  gabs_.assign(slots, 0.0);
+  // Pass 1: per particle and other body, the colour c, its gradient and rate, the depth δ, B's
+  // colour-weighted modulus k̄ and spacing d̄, and the energy's derivatives: φ = ∂U/∂c (with the
+  // rate term's share), ψ = (∂U/∂k̄)/c and χ = (∂U/∂d̄)/c, so that a neighbour j of B enters the
+  // gradient of U_iB with the weight V_j (φ + ψ (k_j − k̄) + χ (d_j − d̄)) on ∇W_ij.
   const auto [pairs, power, energy] = ordered_sum<3, 64, true>(m, [&](int k, std::array<double, 3>& acc) {
     const int i = near_[k];
     const Vec2 vi = ps.v[i];
@@ -561,7 +579,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
     double pmax = 0.0;
     while (q < qend) {
       const int b = ps.body[cand_.index[q]];
-      double c = 0.0, cdot = 0.0, gabs = 0.0, zsum = 0.0, ksum = 0.0, dsum = 0.0, wsum = 0.0;
+      double c = 0.0, cdot = 0.0, gabs = 0.0, zsum = 0.0, ksum = 0.0, dsum = 0.0;
       Vec2 grad(0, 0);
       int count = 0;
       for (; q < qend && ps.body[cand_.index[q]] == b; ++q) {
@@ -578,12 +596,11 @@ void Contact::potential_forces(const ParticleSet& ps) {
         cdot += Vj * rate;
         gabs += Vj * gi.norm();
         zsum += wt * Vj * zj;
-        ksum += wt * Vj * (p_wave ? zj * ps.cs[j] : youngs ? E_[b] : 0.0);
+        ksum += wt * Vj * modulus(j);
         dsum += wt * Vj * ps.spacing[j];
-        wsum += wt * Vj;
         ++count;
       }
-      if (!(wsum > 0.0)) continue;
+      if (!(c > 0.0)) continue;
       double u, du;
       if (c < c_cl) std::tie(u, du) = table.height_slope(c);
       else u = -1.0 + s_cl * (c - c_cl), du = s_cl;
@@ -591,26 +608,38 @@ void Contact::potential_forces(const ParticleSet& ps) {
       if (!(delta > 0.0)) continue;
       const double ddc = -h_ * du;  // dδ/dc ≥ 0
       const double ddot = ddc * cdot;
-      const double zb = zsum / wsum, kb = ksum / wsum;
+      const double zb = zsum / c, kb = ksum / c, db = dsum / c;
       const double zstar = zi * zb / (zi + zb);
-      const double ki = p_wave ? zi * ps.cs[i] : youngs ? E_[ps.body[i]] : 0.0;
-      const double kmod = ki > 0.0 && kb > 0.0 ? 2.0 * ki * kb / (ki + kb) : 0.0;
-      const double d0 = 0.5 * (ps.spacing[i] + dsum / wsum);
+      const double ki = modulus(i);
+      const bool stiff = ki > 0.0 && kb > 0.0;
+      const double kmod = stiff ? 2.0 * ki * kb / (ki + kb) : 0.0;
+      const double d0 = 0.5 * (ps.spacing[i] + db);
+      const double Ai = Vi / ps.spacing[i];
+      const double spring = 0.5 * kmod * delta / d0;  // the spring's stress, ∂U/∂δ / (scale A_i)
+      const double U = scale * 0.25 * kmod * delta * delta * Ai / d0;  // U_iB = ½ (K/2) δ² A_i/d0
+      // The rate term, never pulling: where it would outweigh the spring it only cancels it along
+      // ∇c (its dissipation then the spring's power, still ≥ 0).
       double damp = 0.5 * zstar * ddot;
       if (approach_only && damp < 0.0) damp = 0.0;
-      const double sigma = scale * (0.5 * kmod * delta / d0 + damp);
-      if (!(sigma > 0.0)) continue;
-      const double Ai = Vi / ps.spacing[i];
+      damp = std::max(damp, -spring);
+      const double sigma = scale * (spring + damp);
       const std::size_t slot = std::size_t(i) * nb + b;
       phi_[slot] = sigma * Ai * ddc;
+      // ∂U/∂k̄ = U/K ∂K/∂k̄, ∂K/∂k̄ = 2 k_i²/(k_i + k̄)²; ∂U/∂d̄ = −U/(2 d0).
+      psi_[slot] = stiff ? U / kmod * 2.0 * ki * ki / ((ki + kb) * (ki + kb)) / c : 0.0;
+      chi_[slot] = -0.5 * U / d0 / c;
+      kbar_[slot] = kb;
+      dbar_[slot] = db;
       const double g2 = ddc * ddc * grad.squaredNorm();
       kown_[slot] = scale * 0.5 * kmod / d0 * Ai * g2;
       cown_[slot] = scale * 0.5 * zstar * Ai * g2;
       gabs_[slot] = gabs;
-      pmax = std::max(pmax, delta);
-      acc[0] += count;
       acc[1] += scale * damp * Ai * ddot;
-      acc[2] += scale * 0.25 * kmod * delta * delta * Ai / d0;  // U_iB = ½ (K/2) δ² A_i/d0
+      acc[2] += U;
+      if (sigma > 0.0) {
+        pmax = std::max(pmax, delta);
+        acc[0] += count;
+      }
     }
     penetration_[i] = pmax;
   });
@@ -618,9 +647,14 @@ void Contact::potential_forces(const ParticleSet& ps) {
   damping_power_ = power;
   spring_energy_ = energy;
 
-  // Pass 2: the force on i, Σ_j −φ_i ∂c_i/∂x_i|_j − φ_j ∂c_j/∂x_i, each pair's the same (bit for
-  // bit, opposite) from both sides; the stiffness for the step: i's own and its share of j's.
-  // (cown_ holds each slot's dashpot.)
+  // Pass 2: the force on i, −∂/∂x_i of U_i (its own energies) and of every U_j whose colour
+  // holds i, pair by pair, each pair's the same (bit for bit, opposite in plane strain) from both
+  // sides; the stiffness for the step: i's own and its share of j's. (cown_ holds each slot's
+  // dashpot.)
+  auto weight = [&](std::size_t slot, int j) {  // j's weight on ∇W in the slot's energy
+    return vol(j) * (phi_[slot] + psi_[slot] * (modulus(j) - kbar_[slot]) + chi_[slot] * (ps.spacing[j] - dbar_[slot]));
+  };
+  auto on = [&](std::size_t slot) { return phi_[slot] != 0.0 || psi_[slot] != 0.0 || chi_[slot] != 0.0; };
 #pragma omp parallel for schedule(dynamic, 64)
   for (int k = 0; k < m; ++k) {
     const int i = near_[k];
@@ -635,15 +669,15 @@ void Contact::potential_forces(const ParticleSet& ps) {
     for (int q = cand_.offset[i]; q < cand_.offset[i + 1]; ++q) {
       const int j = cand_.index[q];
       const int bj = ps.body[j];
-      const double phi_i = phi_[std::size_t(i) * nb + bj], phi_j = phi_[std::size_t(j) * nb + bi];
-      if (phi_i == 0.0 && phi_j == 0.0) continue;
+      const std::size_t si = std::size_t(i) * nb + bj, sj = std::size_t(j) * nb + bi;
+      const bool on_i = on(si), on_j = on(sj);
+      if (!on_i && !on_j) continue;
       const Kern kj = kern(i, j);
       if (!(kj.w > 0.0)) continue;
       const Vec2 e = kj.ei;  // −∇_i W_ij (W symmetric: also −∇_i of j's sum)
-      const double coef = phi_i * vol(j) + phi_j * Vi;
+      const double coef = (on_i ? weight(si, j) : 0.0) + (on_j ? weight(sj, i) : 0.0);
       f += coef * e;
       // i's share of j's stiffness (and i's pull on j's: j's share of i's, added on j's side).
-      const std::size_t sj = std::size_t(j) * nb + bi;
       if (gabs_[sj] > 0.0) {
         const double frac = Vi * e.norm() / gabs_[sj];
         kk += kown_[sj] * frac;

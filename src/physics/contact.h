@@ -125,7 +125,9 @@ class Contact {
            csph::capacity_bytes(colour_) + csph::capacity_bytes(normal_) + csph::capacity_bytes(force_) +
            csph::capacity_bytes(penetration_) + csph::capacity_bytes(overlap_) + csph::capacity_bytes(stiff_) +
            csph::capacity_bytes(dashpot_) + csph::capacity_bytes(wsum_) + csph::capacity_bytes(body_force_z_) +
-           csph::capacity_bytes(E_) + csph::capacity_bytes(phi_) + csph::capacity_bytes(kown_) +
+           csph::capacity_bytes(E_) + csph::capacity_bytes(phi_) + csph::capacity_bytes(psi_) +
+           csph::capacity_bytes(chi_) + csph::capacity_bytes(kbar_) + csph::capacity_bytes(dbar_) +
+           csph::capacity_bytes(kown_) +
            csph::capacity_bytes(cown_) + csph::capacity_bytes(gabs_);
   }
 
@@ -152,9 +154,10 @@ class Contact {
   std::vector<double> penetration_, overlap_;
   std::vector<double> stiff_, dashpot_;  // per particle: Σ k, Σ c of its acting pairs
   std::vector<double> wsum_;             // signed_gap: S_i
-  // colour_potential, per particle and other body (index i·bodies + b): φ = ∂U/∂c, the spring's
-  // and the dashpot's stiffness of the particle's own energy, Σ_j V_j |∇_i W_ij|.
-  std::vector<double> phi_, kown_, cown_, gabs_;
+  // colour_potential, per particle and other body (index i·bodies + b): φ = ∂U/∂c, ψ and χ (the
+  // energy's derivatives by B's mean modulus and spacing, over c), those means, the spring's and
+  // the dashpot's stiffness of the particle's own energy, Σ_j V_j |∇_i W_ij|.
+  std::vector<double> phi_, psi_, chi_, kbar_, dbar_, kown_, cown_, gabs_;
   std::vector<double> body_force_z_;
   int active_pairs_ = 0;
   double damping_power_ = 0.0;
