@@ -15,6 +15,13 @@ namespace csph {
 
 namespace {
 
+// The axisymmetric colour-potential kernel's cut-off, in units of h (ColourRing): at 3h the shifted
+// Gaussian is the Gaussian within 1e-3 (its shift e^{−9}(10 − t)), so that its sums near the axis
+// (a 3D ball) and far from it (a cylinder along the ring) agree as the uncut Gaussian's do; cut at
+// 2h the shift is e^{−4}(5 − t), the kernel narrower, and the half-space curve, its far-from-axis
+// form, 12 % off on the axis.
+constexpr double kColourCut = 3.0;
+
 // The pair's force on the lower-index particle, computed from the pair in (low, high) order so
 // that both sides get bit-identical, opposite forces.
 struct PairResult {
@@ -70,7 +77,9 @@ double Contact::reach(const ParticleSet& ps) const {
   // reach for the largest particles, sqrt((d/2)² + d²) = 1.118 d (paper).
   double dmax = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i) dmax = std::max(dmax, ps.spacing[i]);
-  return std::max(2.0 * h_, std::sqrt(1.25) * dmax) * (1.0 + 1e-9);
+  // The colour potential in axisymmetry: its kernel's kColourCut·h.
+  const double colour = potential_ && geometry_ == Geometry::axisymmetric ? kColourCut : 2.0;
+  return std::max(colour * h_, std::sqrt(1.25) * dmax) * (1.0 + 1e-9);
 }
 
 void Contact::set_candidates(const ParticleSet& ps, const CellList& cells, const std::vector<Vec2>& x,
@@ -161,15 +170,17 @@ namespace {
 // c(u) = ∫∫_{z' < 0} W(|x − x'|) dA for the 2D cubic B-spline: the continuum limit of the lattice
 // sum over a flat face whose surface lies half a spacing beyond its particles' centres. Tabled
 // once over u ∈ [−2, 2] (c = 1 below, 0 above), decreasing.
+
 struct HalfPlaneColour {
   static constexpr int kN = 801;
   std::vector<double> c;  // c[k] at u = −2 + 4k/(kN − 1)
   // gaussian_ring: the colour-potential kernel's colour of a half-space in axisymmetry, Σ V_j W_s
   // with the shifted ring kernel (kernel/gaussian_ring.h: ColourRing, cut at a meridian distance
-  // of 2h), far from the axis (r ≫ h): there it is the plane kernel G(ρ²)/(π n_c) spread along the
-  // ring, G(t) = e^{−t} − e^{−4}(5 − t), n_c = 1 − 13 e^{−4}, so that the sum over the half-space
-  // is L(z) = ∫ G(x² + z²) dx/(π n_c) = [√π e^{−z²} erf(a) − e^{−4}(2a(5 − z²) − 2a³/3)]/(π n_c),
-  // a = √(4 − z²), and c(u) = ∫_{−2}^{−u} L dz (deep inside c → 1, as the kernel's own sum).
+  // of kColourCut·h), far from the axis (r ≫ h): there it is the plane kernel G(ρ²)/(π n_c) spread
+  // along the ring, G(t) = e^{−t} − e^{−t_c}(1 + t_c − t), so that the sum over the half-space is
+  // L(z) = ∫ G(x² + z²) dx/(π n_c) = [√π e^{−z²} erf(a) − e^{−t_c}(2a(1 + t_c − z²) − 2a³/3)]/(π n_c),
+  // a = √(t_c − z²), and c(u) = ∫_{−cut}^{−u} L dz (deep inside c → 1, the kernel's own sum),
+  // tabled over u ∈ [−2, 2] as the spline's (beyond 2 the colour's tail, where no depth is > 0).
   explicit HalfPlaneColour(bool gaussian_ring = false) : c(kN) {
     const CubicSpline2D w{1.0};
     // L(z) = ∫ W(√(x² + z²)) dx, Simpson over x ∈ [−2, 2]; then c(u) = ∫_{−2}^{−u} L(z) dz.
@@ -183,23 +194,27 @@ struct HalfPlaneColour {
       }
       return sum * (4.0 / m) / 3.0;
     };
-    auto ring_line = [](double z) {
-      const double tc = 4.0, a = std::sqrt(std::max(0.0, tc - z * z));
-      const double shifted = std::sqrt(M_PI) * std::exp(-z * z) * std::erf(a) -
-                             std::exp(-tc) * (2.0 * a * (1.0 + tc - z * z) - 2.0 * a * a * a / 3.0);
-      return shifted / (M_PI * ColourRing::plane_mass(tc));
+    const double cut = gaussian_ring ? kColourCut : 2.0, tc = cut * cut;
+    auto ring_line = [&](double z) {
+      const double a = std::sqrt(std::max(0.0, tc - z * z));
+      const double g = std::sqrt(M_PI) * std::exp(-z * z) * std::erf(a) -
+                       std::exp(-tc) * (2.0 * a * (1.0 + tc - z * z) - 2.0 * a * a * a / 3.0);
+      return g / (M_PI * ColourRing::plane_mass(tc));
     };
-    std::vector<double> L(kN);
-    for (int k = 0; k < kN; ++k) {
-      const double z = -2.0 + 4.0 * k / (kN - 1);
+    // c at u = ∫ over z from −cut to −u (= the cumulative trapezoid over z ∈ [−cut, cut] at
+    // z = −u), on the table's step; normalised by its own total (the quadrature's 1e-5 off 1).
+    const double dz = 4.0 / (kN - 1);
+    const int nz = int(std::lround(2.0 * cut / dz));
+    std::vector<double> L(nz + 1), cum(nz + 1, 0.0);
+    for (int k = 0; k <= nz; ++k) {
+      const double z = -cut + k * dz;
       L[k] = gaussian_ring ? ring_line(z) : line(z);
     }
-    // c at u_k = ∫ over z from −2 to −u_k = ∫ over z from −2 to u_{kN−1−k}: cumulative trapezoid,
-    // normalised by its own total (the quadrature's 1e-5 off 1).
-    std::vector<double> cum(kN, 0.0);
-    const double dz = 4.0 / (kN - 1);
-    for (int k = 1; k < kN; ++k) cum[k] = cum[k - 1] + 0.5 * dz * (L[k - 1] + L[k]);
-    for (int k = 0; k < kN; ++k) c[k] = cum[kN - 1 - k] / cum[kN - 1];
+    for (int k = 1; k <= nz; ++k) cum[k] = cum[k - 1] + 0.5 * dz * (L[k - 1] + L[k]);
+    for (int k = 0; k < kN; ++k) {  // u_k = −2 + k dz: z = −u_k = 2 − k dz, index (cut + 2)/dz − k
+      const int at = int(std::lround((cut + 2.0) / dz)) - k;
+      c[k] = cum[at] / cum[nz];
+    }
   }
   // u with c(u) = colour (c is decreasing in u), by bisection on the table.
   double height(double colour) const { return height_slope(colour).first; }
@@ -521,8 +536,9 @@ void Contact::potential_forces(const ParticleSet& ps) {
   // the axis took the same force as the outer ones and were crushed onto it: a blunt projectile
   // at 250 m/s, h = 0.6 mm, threw a plate particle up at 1,450 m/s).
   // Kern: W_ij and −∇_i W_ij, −∇_j W_ij.
-  const ColourRing ring{h_, 2.0};
-  const double reach2 = 4.0 * h_ * h_;
+  const ColourRing ring{h_, kColourCut};
+  const double cut = axi ? kColourCut : 2.0;
+  const double reach2 = cut * cut * h_ * h_;
   struct Kern {
     double w = 0.0;
     Vec2 ei{0, 0}, ej{0, 0};
@@ -558,6 +574,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
 
   const std::size_t slots = std::size_t(ps.size()) * nb;
   phi_.assign(slots, 0.0);
+  phis_.assign(slots, 0.0);
   psi_.assign(slots, 0.0);
   chi_.assign(slots, 0.0);
   kbar_.assign(slots, 0.0);
@@ -569,10 +586,12 @@ void Contact::potential_forces(const ParticleSet& ps) {
   // colour-weighted modulus k̄ and spacing d̄, and the energy's derivatives: φ = ∂U/∂c (with the
   // rate term's share), ψ = (∂U/∂k̄)/c and χ = (∂U/∂d̄)/c, so that a neighbour j of B enters the
   // gradient of U_iB with the weight V_j (φ + ψ (k_j − k̄) + χ (d_j − d̄)) on ∇W_ij.
-  const auto [pairs, power, energy] = ordered_sum<3, 64, true>(m, [&](int k, std::array<double, 3>& acc) {
+  // acc: [0] acting pairs, [1] the rate term's dissipation, [2] Σ U, [3] the part of dΣU/dt that
+  // comes from the particles' own volumes V_i in A_i (rates dV/dt = −V ρ̇/ρ).
+  const auto [pairs, power, energy, vpow_own] = ordered_sum<4, 64, true>(m, [&](int k, std::array<double, 4>& acc) {
     const int i = near_[k];
     const Vec2 vi = ps.v[i];
-    const double Vi = ps.m[i] / ps.rho[i];
+    const double Vi = vol(i);
     const double zi = ps.rho[i] * ps.cs[i];
     int q = cand_.offset[i];
     const int qend = cand_.offset[i + 1];
@@ -625,6 +644,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
       const double sigma = scale * (spring + damp);
       const std::size_t slot = std::size_t(i) * nb + b;
       phi_[slot] = sigma * Ai * ddc;
+      phis_[slot] = scale * spring * Ai * ddc;
       // ∂U/∂k̄ = U/K ∂K/∂k̄, ∂K/∂k̄ = 2 k_i²/(k_i + k̄)²; ∂U/∂d̄ = −U/(2 d0).
       psi_[slot] = stiff ? U / kmod * 2.0 * ki * ki / ((ki + kb) * (ki + kb)) / c : 0.0;
       chi_[slot] = -0.5 * U / d0 / c;
@@ -636,6 +656,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
       gabs_[slot] = gabs;
       acc[1] += scale * damp * Ai * ddot;
       acc[2] += U;
+      acc[3] -= U * ps.drho[i] / ps.rho[i];  // ∂U/∂V_i V̇_i, U ∝ A_i ∝ V_i
       if (sigma > 0.0) {
         pmax = std::max(pmax, delta);
         acc[0] += count;
@@ -655,6 +676,12 @@ void Contact::potential_forces(const ParticleSet& ps) {
     return vol(j) * (phi_[slot] + psi_[slot] * (modulus(j) - kbar_[slot]) + chi_[slot] * (ps.spacing[j] - dbar_[slot]));
   };
   auto on = [&](std::size_t slot) { return phi_[slot] != 0.0 || psi_[slot] != 0.0 || chi_[slot] != 0.0; };
+  // ∂U/∂V_j of the slot's energy (the spring's alone): the same weight on W_ij (c, k̄ and d̄ are
+  // sums of W_ij V_j).
+  auto vweight = [&](std::size_t slot, int j) {
+    return phis_[slot] + psi_[slot] * (modulus(j) - kbar_[slot]) + chi_[slot] * (ps.spacing[j] - dbar_[slot]);
+  };
+  vpow_.assign(ps.size(), 0.0);
 #pragma omp parallel for schedule(dynamic, 64)
   for (int k = 0; k < m; ++k) {
     const int i = near_[k];
@@ -666,6 +693,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
     }
     const double Vi = vol(i);
     const int bi = ps.body[i];
+    double pv = 0.0;
     for (int q = cand_.offset[i]; q < cand_.offset[i + 1]; ++q) {
       const int j = cand_.index[q];
       const int bj = ps.body[j];
@@ -677,6 +705,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
       const Vec2 e = kj.ei;  // −∇_i W_ij (W symmetric: also −∇_i of j's sum)
       const double coef = (on_i ? weight(si, j) : 0.0) + (on_j ? weight(sj, i) : 0.0);
       f += coef * e;
+      if (on_i) pv -= kj.w * vweight(si, j) * vol(j) * ps.drho[j] / ps.rho[j];  // ∂U_i/∂V_j V̇_j
       // i's share of j's stiffness (and i's pull on j's: j's share of i's, added on j's side).
       if (gabs_[sj] > 0.0) {
         const double frac = Vi * e.norm() / gabs_[sj];
@@ -687,7 +716,10 @@ void Contact::potential_forces(const ParticleSet& ps) {
     force_[i] = f;
     stiff_[i] = kk;
     dashpot_[i] = cc;
+    vpow_[i] = pv;
   }
+  volume_power_ = vpow_own;
+  for (int k = 0; k < m; ++k) volume_power_ += vpow_[near_[k]];
 }
 
 void Contact::compute(ParticleSet& ps, const NeighborList& same_body) {

@@ -109,6 +109,10 @@ class Contact {
   // True when spring_energy() is the energy the forces derive from (the colour potential); the
   // paper's and the signed gap's ½ k p² is the current pair geometry's, an estimate mid-contact.
   bool spring_energy_exact() const { return potential_; }
+  // colour_potential: the rate at which Σ U changes through the particles' volumes V = m/ρ alone
+  // (their ρ̇ at the evaluation), W: energy the springs gain or lose with no force doing work —
+  // the forces are the gradient of Σ U in the positions only (docs/stability.md). 0 otherwise.
+  double volume_power() const { return volume_power_; }
   // Deepest overlap of the last evaluation: metres, and in spacings ((d_i + d_j)/2).
   double max_overlap_m() const { return max_overlap_m_; }
   double max_overlap_spacings() const { return max_overlap_sp_; }
@@ -125,7 +129,8 @@ class Contact {
            csph::capacity_bytes(colour_) + csph::capacity_bytes(normal_) + csph::capacity_bytes(force_) +
            csph::capacity_bytes(penetration_) + csph::capacity_bytes(overlap_) + csph::capacity_bytes(stiff_) +
            csph::capacity_bytes(dashpot_) + csph::capacity_bytes(wsum_) + csph::capacity_bytes(body_force_z_) +
-           csph::capacity_bytes(E_) + csph::capacity_bytes(phi_) + csph::capacity_bytes(psi_) +
+           csph::capacity_bytes(E_) + csph::capacity_bytes(phi_) + csph::capacity_bytes(phis_) +
+           csph::capacity_bytes(psi_) + csph::capacity_bytes(vpow_) +
            csph::capacity_bytes(chi_) + csph::capacity_bytes(kbar_) + csph::capacity_bytes(dbar_) +
            csph::capacity_bytes(kown_) +
            csph::capacity_bytes(cown_) + csph::capacity_bytes(gabs_);
@@ -157,11 +162,13 @@ class Contact {
   // colour_potential, per particle and other body (index i·bodies + b): φ = ∂U/∂c, ψ and χ (the
   // energy's derivatives by B's mean modulus and spacing, over c), those means, the spring's and
   // the dashpot's stiffness of the particle's own energy, Σ_j V_j |∇_i W_ij|.
-  std::vector<double> phi_, psi_, chi_, kbar_, dbar_, kown_, cown_, gabs_;
+  std::vector<double> phi_, phis_, psi_, chi_, kbar_, dbar_, kown_, cown_, gabs_;
+  std::vector<double> vpow_;  // per particle: its energies' ∂U/∂V_j V̇_j
   std::vector<double> body_force_z_;
   int active_pairs_ = 0;
   double damping_power_ = 0.0;
   double spring_energy_ = 0.0;
+  double volume_power_ = 0.0;
   double max_overlap_m_ = 0.0, max_overlap_sp_ = 0.0;
   int max_overlap_particle_ = -1;
   double stable_dt_ = std::numeric_limits<double>::infinity();

@@ -254,3 +254,103 @@ TEST_CASE("colour potential: a pressed frictionless slide gives the bodies no en
   // signed gap on the same slide +57.3 J (tests/cli: it warns).
   CHECK(r.created < 1e-4 * r.force * r.slid);
 }
+
+namespace {
+
+struct SleeveRun {
+  double t_on = -1, t_off = -1;   // first and last step with an acting pair
+  double stored_max = 0;          // the springs' largest energy, J
+  double work_min = 0;            // the contact's least work from the bodies over the run, J
+  double created_max = 0;         // the largest contact_created over the run, J
+  double volumes = 0;             // ∫ Contact::volume_power dt: Σ U's change through V = m/ρ, J
+  double beyond_max = 0;          // the largest |contact_created − volumes| over the run, J
+  double omega_dt2 = 0;           // the largest (ω dt)² of the contact's stiffest particle
+  double tol = 0;                 // max over the run of ¼ (ω dt)² × the springs' energy, J
+  double kinetic0 = 0;
+  Energies end;
+  double vz_end = 0;              // the sleeve's mean axial velocity at the end, m/s
+};
+
+// An elastic steel sleeve (tube r ∈ [1.95, 3.15] mm, 3 mm long) shot at 200 m/s along the axis
+// over an elastic steel rod (r < 2 mm, 6 mm long, free): 0.05 mm of interference (a quarter
+// spacing), so the sleeve's inner face rides up over the rod's top corner, slides down the rod
+// expanded (about 4 µs a rod particle's length of sliding under 150 acting pairs) and comes off
+// its bottom end. Axisymmetric, h = 0.3 mm, NPH 1.5, CFL 0.3, ring kernel; frictionless.
+SleeveRun sleeve_over_rod(const std::string& stiffness) {
+  const json rod = {{"type", "box"}, {"min", {0.0, -6e-3}}, {"max", {2e-3, 0.0}}};
+  const json tube = {{"type", "tube"}, {"inner_radius", 1.95e-3}, {"outer_radius", 3.15e-3}, {"length", 3e-3}, {"center", {0.0, 1.8e-3}}};
+  const double end = 5.2e-5;
+  json sc = test::base_scene("axisymmetric", json::array({test::body("rod", rod), test::body("sleeve", tube, 0, -200)}), "csph", end);
+  sc["resolution"] = {{"h", 3e-4}, {"nph", 1.5}};
+  sc["time"] = {{"end_s", end}, {"cfl", 0.3}};
+  sc["contact"]["formulation"] = "colour_potential";
+  sc["contact"]["stiffness_coefficient"] = stiffness;
+  Simulation sim(test::scene(sc));
+  SleeveRun r;
+  r.kinetic0 = sim.energies().kinetic;
+  double t_prev = 0, pv_prev = 0;
+  while (sim.time() < end * (1 - 1e-12)) {
+    sim.advance();
+    const double dt = sim.time() - t_prev;
+    t_prev = sim.time();
+    const Contact& c = *sim.contact();
+    const Energies en = sim.energies();
+    if (c.active_pairs() > 0) {
+      if (r.t_on < 0) r.t_on = sim.time();
+      r.t_off = sim.time();
+    }
+    r.volumes += 0.5 * dt * (pv_prev + c.volume_power());  // the trapezoid, as the dashpot's
+    pv_prev = c.volume_power();
+    // The leapfrog's energy error of a spring: ½ k x² is off the conserved (shadow) energy by up
+    // to (ω dt)²/4 of it; ω of the stiffest particle from its stable step, dt_c = 2/ω (undamped).
+    const double wdt2 = std::isfinite(c.stable_dt()) ? std::pow(2.0 * dt / c.stable_dt(), 2) : 0.0;
+    r.omega_dt2 = std::max(r.omega_dt2, wdt2);
+    r.tol = std::max(r.tol, 0.25 * wdt2 * en.contact);
+    r.stored_max = std::max(r.stored_max, en.contact);
+    r.work_min = std::min(r.work_min, en.contact_work);
+    r.created_max = std::max(r.created_max, en.contact_created());
+    r.beyond_max = std::max(r.beyond_max, std::abs(en.contact_created() - r.volumes));
+  }
+  r.end = sim.energies();
+  const ParticleSet& ps = sim.particles();
+  double mv = 0, m = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.body[i] == 1) { mv += ps.m[i] * ps.v[i][1]; m += ps.m[i]; }
+  r.vz_end = mv / m;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("colour potential, axisymmetric: a sleeve slid over a rod with interference stores and returns its energy",
+          "[case][contact]") {
+  // issue 33, item 6. Frictionless, the contact's forces are the gradient of its springs' energy
+  // Σ U in the positions (tests/unit/colour_potential_test.cpp), so it can store energy and give
+  // it back, and its rate term dissipate it: its work from the bodies (contact_work) stays ≥ 0,
+  // stored → 0 once the sleeve is off the rod, and what it created beyond its springs and its
+  // dashpot (contact_created = stored + damped − work) is the energy Σ U gained through what is
+  // not a position: the volumes m/ρ in the colour and the faces, tallied here from
+  // Contact::volume_power, and K (held here: stiffness_coefficient "youngs", E of each body). The
+  // rest is the leapfrog's error of a spring, (ω dt)²/4 of the springs' energy: the tolerance.
+  // Measured: stored at most 0.0496 J (impact energy 9.06 J), the dashpot 0.040 J, the work at
+  // least 0; created at most 0.0239 J and 0.0037 J at the end, the volumes' 0.0037 J at the end;
+  // |created − volumes| at most 3.7e-5 J against a tolerance of 8.3e-4 J.
+  // (Stiffness "p_wave", K = ρc² of the state, as the scenes: created 0.0245 J at most; with K and
+  // the volumes frozen, in a scratch build, 2.2e-5 J. The volumes of the reference state instead
+  // of m/ρ would close it, but then the rods at ±1,000 m/s overlap by 0.98 spacings (Wendland C2),
+  // against 0.36: a shocked face's colour must see its density.)
+  const SleeveRun r = sleeve_over_rod("youngs");
+  INFO("contact " << r.t_on * 1e6 << "–" << r.t_off * 1e6 << " µs; springs' energy at most " << r.stored_max
+       << " J, at the end " << r.end.contact << " J; the contact's work from the bodies: least " << r.work_min
+       << " J, at the end " << r.end.contact_work << " J (dashpot " << r.end.damped << " J); created: largest "
+       << r.created_max << " J, at the end " << r.end.contact_created() << " J; through the volumes " << r.volumes
+       << " J; |created − volumes| at most " << r.beyond_max << " J; tolerance " << r.tol
+       << " J ((ω dt)² up to " << r.omega_dt2 << "); impact energy " << r.kinetic0 << " J; sleeve's v_z at the end "
+       << r.vz_end << " m/s");
+  REQUIRE(r.t_on > 0);
+  CHECK(r.t_off < 5.0e-5);               // off the rod before the end
+  CHECK(r.end.contact == 0.0);           // nothing stored once off
+  CHECK(r.work_min > -r.tol);
+  CHECK(r.beyond_max < r.tol);
+  CHECK(std::abs(r.end.contact_created() - r.volumes) < r.tol);
+}

@@ -63,8 +63,8 @@ Pair make_bodies(Geometry g, unsigned seed) {
   const double h = p.scene.h, d = h / 1.5;
   std::mt19937 rng(seed);
   add_block(p.ps, axi, 0, 8, 5, d, axi ? 0.0 : -4 * d, -5 * d, rng);              // A: 40 particles
-  add_block(p.ps, axi, 1, 9, 6, 0.8 * d, axi ? 0.0 : -3.3 * d, -0.3 * d, rng);   // B: 54 particles
-  p.cells.build(p.ps.x, 2.5 * h);
+  add_block(p.ps, axi, 1, 9, 8, 0.8 * d, axi ? 0.0 : -3.3 * d, -0.3 * d, rng);   // B: 72 particles
+  p.cells.build(p.ps.x, 3.5 * h);
   p.cells.neighbors(p.ps.x, p.ps.body, NeighborFilter{true, false}, p.same);
   return p;
 }
@@ -84,16 +84,16 @@ State evaluate(Pair& p, Contact& c) {
 
 }  // namespace
 
-TEST_CASE("colour kernel (axisymmetric): its gradient is exact, it and its gradient vanish at the cut-off, a full support sums to 1",
+TEST_CASE("colour kernel (axisymmetric): its gradient is exact, it and its gradient vanish at the 3h cut-off, a full support sums to 1",
           "[unit][contact][kernel]") {
   const double h = 2e-4, eps = 1e-7 * h;
-  const ColourRing k{h, 2.0};
+  const ColourRing k{h, 3.0};  // the contact's cut-off (physics/contact.cpp: kColourCut)
   double worst = 0.0;
   for (double ri : {0.0, 0.3 * h, 1.1 * h, 7.0 * h, 60.0 * h})
-    for (double dr : {0.0, 0.45 * h, -0.8 * h, 1.3 * h})
-      for (double z : {0.0, 0.6 * h, -1.2 * h}) {
+    for (double dr : {0.0, 0.45 * h, -0.8 * h, 1.3 * h, 2.2 * h})
+      for (double z : {0.0, 0.6 * h, -1.2 * h, 2.1 * h}) {
         const double rj = std::max(0.0, ri + dr);
-        if ((ri - rj) * (ri - rj) + z * z >= 3.9 * h * h) continue;
+        if ((ri - rj) * (ri - rj) + z * z >= 8.9 * h * h) continue;
         const ColourRing::Eval e = k.eval(ri, rj, z);
         const double scale = e.w / h;
         auto fd = [&](double a, double b, double c, double a2, double b2, double c2) {
@@ -107,16 +107,16 @@ TEST_CASE("colour kernel (axisymmetric): its gradient is exact, it and its gradi
   INFO("largest error of the analytic gradient against central differences, in units of W/h: " << worst);
   CHECK(worst < 1e-6);
   // At the cut-off: value and gradient zero from inside, as from outside.
-  const ColourRing::Eval in = k.eval(5 * h, 5 * h + 1.2 * h, 1.6 * h * (1 - 1e-9));
+  const ColourRing::Eval in = k.eval(5 * h, 5 * h + 1.8 * h, 2.4 * h * (1 - 1e-9));
   const ColourRing::Eval peak = k.eval(5 * h, 5 * h, 0.0);
-  INFO("W at 2h(1 − 1e-9): " << in.w / peak.w << " of the peak; |∇W| " << std::hypot(in.dri, in.dz) * h / peak.w);
+  INFO("W at 3h(1 − 1e-9): " << in.w / peak.w << " of the peak; |∇W| " << std::hypot(in.dri, in.dz) * h / peak.w);
   CHECK(in.w < 1e-15 * peak.w);
   CHECK(std::hypot(in.dri, in.dz) * h < 1e-7 * peak.w);
   // A full support far from the axis (r = 60 h): Σ V_j W over a fine lattice of rings is 1.
   const double dd = h / 8, r0 = 60 * h;
   double sum = 0.0;
-  for (int a = -20; a <= 20; ++a)
-    for (int b = -20; b <= 20; ++b) {
+  for (int a = -25; a <= 25; ++a)
+    for (int b = -25; b <= 25; ++b) {
       const double rj = r0 + a * dd;
       sum += 2 * M_PI * rj * dd * dd * k.eval(r0, rj, b * dd).w;
     }
@@ -129,7 +129,9 @@ TEST_CASE("colour potential: the forces are the exact gradient of the contact's 
   // particle's ρ, c, m and d held: the error, in units of the largest force, within 1e-5 (the
   // central difference's own error here is about 1e-9: round-off of U over the step; the
   // depth's table is piecewise linear in c, so a step across one of its nodes could add up to
-  // the slope's jump there, ~1e-3 of that particle's term, and none does here).
+  // the slope's jump there, ~1e-3 of that particle's term, and none does here). Measured: 6.5e-9
+  // axisymmetric, 3.0e-9 plane strain (the forces before, with the Gaussian ring kernel cut at 2h
+  // and the colour-weighted K and d0 taken as constants: 1.7e-3 and 2.6e-3).
   for (Geometry g : {Geometry::axisymmetric, Geometry::plane_strain}) {
     const bool axi = g == Geometry::axisymmetric;
     Pair p = make_bodies(g, axi ? 11u : 12u);
@@ -170,15 +172,17 @@ TEST_CASE("colour potential: the forces are the exact gradient of the contact's 
 }
 
 TEST_CASE("colour potential: the energy is continuous where a neighbour crosses the kernel's cut-off", "[unit][contact]") {
-  // A particle j of B set on the cut-off 2h of a loaded particle i of A (i's energy holds j's
+  // A particle j of B set on the colour kernel's cut-off (3h axisymmetric, 2h plane strain) of a
+  // loaded particle i of A (i's energy holds j's
   // volume in its colour; j's the other way round), moved across it along r_ij by ±ε: U(x+ε) −
   // U(x−ε) must go to 0 with ε (here linearly, 2ε F·n: the force is continuous too). With the
-  // Gaussian ring kernel cut at 2h, as before, it tended to the jump φ_i V_j W(2h) instead.
+  // Gaussian ring kernel cut at 2h, as before, it tended to the jump φ_i V_j W(2h) instead
+  // (measured: −0.0159 J of U = 3.4 J at every ε).
   for (Geometry g : {Geometry::axisymmetric, Geometry::plane_strain}) {
     const bool axi = g == Geometry::axisymmetric;
     Pair p = make_bodies(g, axi ? 21u : 22u);
     Contact c(p.scene, p.models);
-    const double h = p.scene.h;
+    const double h = p.scene.h, cut = (axi ? 3.0 : 2.0) * h;  // the colour kernel's support
     c.set_candidates(p.ps, p.cells, p.ps.x, 0.5 * h);
     State s0 = evaluate(p, c);
     // The most loaded particle of A, and the particle of B nearest to 2h from it, away from the axis.
@@ -192,18 +196,18 @@ TEST_CASE("colour potential: the energy is continuous where a neighbour crosses 
       if (p.ps.body[k] != 1) continue;
       const Vec2 r = p.ps.x[k] - p.ps.x[i];
       if (r[1] <= 0.5 * h) continue;
-      const double off = std::abs(r.norm() - 2 * h);
+      const double off = std::abs(r.norm() - cut);
       if (off < best) { best = off; j = int(k); }
     }
     REQUIRE(j >= 0);
     const Vec2 n = (p.ps.x[j] - p.ps.x[i]) / (p.ps.x[j] - p.ps.x[i]).norm();
-    const Vec2 xc = p.ps.x[i] + 2 * h * n;  // on the cut-off
+    const Vec2 xc = p.ps.x[i] + cut * n;  // on the cut-off
     p.ps.x[j] = xc;
     s0 = evaluate(p, c);
     const double fn = s0.F[j].dot(n);
     double fmax = 0.0;
     for (const Vec2& f : s0.F) fmax = std::max(fmax, f.norm());
-    // The energy's scale at i: |F_i| h. The cut Gaussian's jump, φ_i V_j W(2h), was ~1e-3 of it.
+    // The energy's scale at i: |F_i| h. The cut Gaussian's jump, φ_i V_j W(2h), was 2.6e-3 of it.
     const double scale = s0.F[i].norm() * h;
     std::vector<double> jump;
     for (double e : {1e-3, 1e-5, 1e-7}) {
