@@ -33,14 +33,18 @@
 //     "colour_potential": no boundary flags, normals or pair normal enter the force. Each
 //       particle i within reach of another body B has a depth δ_i = d_i/2 − s(c_B(x_i)), its
 //       surface past B's, with c_B = Σ_{j∈B} W_ij V_j B's colour at x_i (V_j = m/ρ; plane strain
-//       the 2D cubic spline, axisymmetric the ring kernel cut at 2h, so that a ring's share of a
-//       force follows its volume) read as a height s above B's surface on a flat face's curve
+//       the 2D cubic spline, axisymmetric the ring kernel with its Gaussian shifted to vanish with
+//       its slope at 3h, kernel/gaussian_ring.h ColourRing, so that a ring's share of a force
+//       follows its volume) read as a height s above B's surface on a flat face's curve
 //       (past one h of depth δ goes on linearly in c), and an energy U_iB = ½ (K/2) δ_i² A_i/d0
-//       (A_i = V_i/d_i its face; K as the signed gap's, B's modulus its colour-weighted mean).
-//       The force is −∂U/∂x of every particle whose position enters c_B(x_i): pair forces
-//       (φ_i V_j + φ_j V_i)(−∇_i W_ij), φ = ∂U/∂c, equal and opposite (central in plane strain),
-//       so the springs store energy and give it back, and cannot make it as a slide's switching
-//       pair normals do (docs/stability.md, "A pressed slide creates energy"). A flat face
+//       (A_i = V_i/d_i its face; K as the signed gap's, B's modulus and d0's spacing B's
+//       colour-weighted means). The force is −∂U/∂x of every particle whose position enters U_iB:
+//       pair forces w_ij(−∇_i W_ij) with w_ij = ∂U_i/∂W_ij + ∂U_j/∂W_ji (through c, the means),
+//       equal and opposite (central in plane strain): with ρ, c, m, d held it is the exact
+//       gradient of Σ U (tests/unit/colour_potential_test.cpp), so the springs store energy and
+//       give it back, and cannot make it as a slide's switching pair normals do
+//       (docs/stability.md, "A pressed slide creates energy"); what Σ U still gains without work
+//       comes through the volumes m/ρ and K as the state moves (volume_power()). A flat face
 //       pressed by p carries K p/d0, half from each side's energy. The rate term ½ Z* δ̇_i acts
 //       along the same gradient (power −½ Z* A_i δ̇_i² ≤ 0); the sum is never attractive.
 //       No friction (refused with contact.friction > 0).

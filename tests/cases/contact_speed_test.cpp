@@ -250,10 +250,12 @@ TEST_CASE("the paper's formulation is unchanged: its penetration folds over past
 TEST_CASE("colour potential: the paper's rods at ±100, ±300 and ±1000 m/s, and the ball-plate at 500 m/s, hold",
           "[case][contact]") {
   // contact.formulation "colour_potential" (contact.h), the signed gap's checks above, h = 0.2 mm,
-  // 3 µs. Measured: ring kernel ±100 m/s 0.081 spacings, energy error 1.4e-4; ±300 m/s 0.207,
-  // 1.5e-4; ±1000 m/s 0.363, 1.7e-4 (the signed gap: 2.0 spacings on the axis at 2.8 µs, the
-  // known gap above); Wendland C2 ±1000 m/s 0.360, 4.3e-3. Ball-plate at 500 m/s, h = 0.4 mm:
-  // 0.082 spacings, energy error 4.9e-5 (the signed gap 0.03, 1.4e-4).
+  // 3 µs. Measured (the energy error counting what the contact created, docs/stability.md): ring
+  // kernel ±100 m/s 0.095 spacings, energy error 3.3e-3; ±300 m/s 0.216, 2.7e-3; ±1000 m/s
+  // 0.367, 5.8e-3 (the signed gap: 2.0 spacings on the axis at 2.8 µs, the known gap above);
+  // Wendland C2 ±1000 m/s 0.364, 1.1e-2. Ball-plate at 500 m/s, h = 0.4 mm: 0.076 spacings,
+  // energy error 6.0e-4 (the signed gap 0.03, 1.4e-4). (Before the axisymmetric colour kernel
+  // was shifted and cut at 3h: 0.081, 0.207, 0.363, 0.360, 0.082.)
   const std::vector<std::string> cp{"contact.formulation=\"colour_potential\""};
   check_holds(run_case(rods(100.0, "gaussian_ring", 3e-6, cp), "potential_rods_100"), "±100 m/s, ring kernel");
   check_holds(run_case(rods(300.0, "gaussian_ring", 3e-6, cp), "potential_rods_300_ring"), "±300 m/s, ring kernel");
@@ -278,9 +280,10 @@ TEST_CASE("colour potential: a flat face pressed by δ carries K δ/d0", "[case]
   // (stiffness_coefficient "p_wave"). Checked on the face's middle (|x| < 10 d0, half its width: 20 d0
   // per unit depth in plane strain, π(10 d0)² in axisymmetry), where δ is read from the colour
   // as the overlap measure reads it: within 6 % (+0.02 spacings; the test above). Measured: plane
-  // strain 1.010, axisymmetric 0.951 (its half-space curve is the ring kernel's far from the
-  // axis, and this middle lies within 6h of it); the signed gap 0.9996 in both. The whole face
-  // carries less, 0.949 and 0.813 of K δ/d0 × its area: at the blocks' edges the colour of a
+  // strain 1.010, axisymmetric 1.015 (0.951 with the Gaussian ring kernel cut at 2h, whose
+  // half-space curve, its far-from-axis form, is 3 % off on the axis; the shifted kernel cut at 3h
+  // sums as the uncut Gaussian, alike near the axis and far); the signed gap 0.9996 in both. The whole face
+  // carries less, 0.949 and 0.863 (0.813 before) of K δ/d0 × its area: at the blocks' edges the colour of a
   // corner reads the faces farther apart (the signed gap's pair depth does not see the corner).
   const double d0 = 2e-4 / 1.65, delta = 0.3 * d0;
   for (const char* geo : {"plane_strain", "axisymmetric"}) {

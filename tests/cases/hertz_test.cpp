@@ -109,9 +109,10 @@ TEST_CASE("Hertz spheres, paper penalty, h = 0.1 mm", "[long][known_gap][contact
   check_hertz(run_hertz(1e-4, "paper", 3.2e-5, "hertz_paper_fine"), Hertz{});
 }
 
-// contact.formulation "colour_potential" (contact.h) at the same resolution. Measured: 18.41 µs
-// (−4.9 %), 4139 N (+6.0 %), restitution 0.992: stiffer than the signed gap's, within the
-// tolerances at this resolution.
+// contact.formulation "colour_potential" (contact.h) at the same resolution. Measured: 18.52 µs
+// (−4.3 %), 4073 N (+4.3 %), restitution 0.992: stiffer than the signed gap's, within the
+// tolerances at this resolution (before its axisymmetric kernel was shifted and cut at 3h:
+// 18.41 µs, −4.9 %, 4139 N, +6.0 %; cut at 2h and shifted it was −10.7 %, +12.6 %).
 TEST_CASE("Hertz spheres, colour potential, h = 0.4 mm: contact time and peak force", "[case][contact]") {
   check_hertz(run_hertz(4e-4, "colour_potential", 3e-5, "hertz_potential_coarse"), Hertz{});
 }

@@ -115,8 +115,9 @@ TEST_CASE("rod impact, CSPH: the rods separate with their velocities reversed", 
 
 TEST_CASE("rod impact, CSPH, colour potential: the rods separate with their velocities reversed",
           "[case][rod][contact]") {
-  // contact.formulation "colour_potential" (contact.h). Measured: ∓9.677 m/s, 94.1 % of the
-  // kinetic energy recovered, momentum drift 6e-15, energy drift 1.1e-3.
+  // contact.formulation "colour_potential" (contact.h). Measured: ∓9.678 m/s, 94.1 % of the
+  // kinetic energy recovered (the same before the axisymmetric colour kernel was shifted and cut
+  // at 3h), momentum drift 6e-15, energy drift 1.1e-3.
   check_separation(test::run(rod("csph", 2e-4, 8e-9, 2.0, "none", 1.2e-5, "colour_potential")));
 }
 
