@@ -251,11 +251,12 @@ TEST_CASE("colour potential: the paper's rods at ±100, ±300 and ±1000 m/s, an
           "[case][contact]") {
   // contact.formulation "colour_potential" (contact.h), the signed gap's checks above, h = 0.2 mm,
   // 3 µs. Measured (the energy error counting what the contact created, docs/stability.md): ring
-  // kernel ±100 m/s 0.095 spacings, energy error 3.3e-3; ±300 m/s 0.216, 2.7e-3; ±1000 m/s
+  // kernel ±100 m/s 0.095 spacings, energy error 1.2e-4; ±300 m/s 0.216, 1.4e-4; ±1000 m/s
   // 0.367, 5.8e-3 (the signed gap: 2.0 spacings on the axis at 2.8 µs, the known gap above);
   // Wendland C2 ±1000 m/s 0.364, 1.1e-2. Ball-plate at 500 m/s, h = 0.4 mm: 0.076 spacings,
-  // energy error 6.0e-4 (the signed gap 0.03, 1.4e-4). (Before the axisymmetric colour kernel
-  // was shifted and cut at 3h: 0.081, 0.207, 0.363, 0.360, 0.082.)
+  // energy error 4.0e-5 (the signed gap 0.03, 1.4e-4). (Before the axisymmetric colour kernel
+  // was shifted and cut at 3h: 0.081, 0.207, 0.363 (6.2e-3), 0.360 (1.1e-2), 0.082: the ±1000 m/s
+  // errors are the energy the springs gain as the shock compresses the faces, volume_power.)
   const std::vector<std::string> cp{"contact.formulation=\"colour_potential\""};
   check_holds(run_case(rods(100.0, "gaussian_ring", 3e-6, cp), "potential_rods_100"), "±100 m/s, ring kernel");
   check_holds(run_case(rods(300.0, "gaussian_ring", 3e-6, cp), "potential_rods_300_ring"), "±300 m/s, ring kernel");

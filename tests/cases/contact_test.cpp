@@ -335,8 +335,9 @@ TEST_CASE("colour potential, axisymmetric: a sleeve slid over a rod with interfe
   // Measured: stored at most 0.0496 J (impact energy 9.06 J), the dashpot 0.040 J, the work at
   // least 0; created at most 0.0239 J and 0.0037 J at the end, the volumes' 0.0037 J at the end;
   // |created − volumes| at most 3.7e-5 J against a tolerance of 8.3e-4 J.
-  // (Stiffness "p_wave", K = ρc² of the state, as the scenes: created 0.0245 J at most; with K and
-  // the volumes frozen, in a scratch build, 2.2e-5 J. The volumes of the reference state instead
+  // (Stiffness "p_wave", K = ρc² of the state, as the scenes: created 0.0245 J at most, and
+  // |created − volumes| 7.9e-4 J, K's share, 96 % of the tolerance: so K is held here; with K and
+  // the volumes frozen, in a scratch build, created 2.2e-5 J. The volumes of the reference state instead
   // of m/ρ would close it, but then the rods at ±1,000 m/s overlap by 0.98 spacings (Wendland C2),
   // against 0.36: a shocked face's colour must see its density.)
   const SleeveRun r = sleeve_over_rod("youngs");
