@@ -33,14 +33,18 @@
 //     "colour_potential": no boundary flags, normals or pair normal enter the force. Each
 //       particle i within reach of another body B has a depth δ_i = d_i/2 − s(c_B(x_i)), its
 //       surface past B's, with c_B = Σ_{j∈B} W_ij V_j B's colour at x_i (V_j = m/ρ; plane strain
-//       the 2D cubic spline, axisymmetric the ring kernel cut at 2h, so that a ring's share of a
-//       force follows its volume) read as a height s above B's surface on a flat face's curve
+//       the 2D cubic spline, axisymmetric the ring kernel with its Gaussian shifted to vanish with
+//       its slope at 3h, kernel/gaussian_ring.h ColourRing, so that a ring's share of a force
+//       follows its volume) read as a height s above B's surface on a flat face's curve
 //       (past one h of depth δ goes on linearly in c), and an energy U_iB = ½ (K/2) δ_i² A_i/d0
-//       (A_i = V_i/d_i its face; K as the signed gap's, B's modulus its colour-weighted mean).
-//       The force is −∂U/∂x of every particle whose position enters c_B(x_i): pair forces
-//       (φ_i V_j + φ_j V_i)(−∇_i W_ij), φ = ∂U/∂c, equal and opposite (central in plane strain),
-//       so the springs store energy and give it back, and cannot make it as a slide's switching
-//       pair normals do (docs/stability.md, "A pressed slide creates energy"). A flat face
+//       (A_i = V_i/d_i its face; K as the signed gap's, B's modulus and d0's spacing B's
+//       colour-weighted means). The force is −∂U/∂x of every particle whose position enters U_iB:
+//       pair forces w_ij(−∇_i W_ij) with w_ij = ∂U_i/∂W_ij + ∂U_j/∂W_ji (through c, the means),
+//       equal and opposite (central in plane strain): with ρ, c, m, d held it is the exact
+//       gradient of Σ U (tests/unit/colour_potential_test.cpp), so the springs store energy and
+//       give it back, and cannot make it as a slide's switching pair normals do
+//       (docs/stability.md, "A pressed slide creates energy"); what Σ U still gains without work
+//       comes through the volumes m/ρ and K as the state moves (volume_power()). A flat face
 //       pressed by p carries K p/d0, half from each side's energy. The rate term ½ Z* δ̇_i acts
 //       along the same gradient (power −½ Z* A_i δ̇_i² ≤ 0); the sum is never attractive.
 //       No friction (refused with contact.friction > 0).
@@ -109,6 +113,10 @@ class Contact {
   // True when spring_energy() is the energy the forces derive from (the colour potential); the
   // paper's and the signed gap's ½ k p² is the current pair geometry's, an estimate mid-contact.
   bool spring_energy_exact() const { return potential_; }
+  // colour_potential: the rate at which Σ U changes through the particles' volumes V = m/ρ alone
+  // (their ρ̇ at the evaluation), W: energy the springs gain or lose with no force doing work —
+  // the forces are the gradient of Σ U in the positions only (docs/stability.md). 0 otherwise.
+  double volume_power() const { return volume_power_; }
   // Deepest overlap of the last evaluation: metres, and in spacings ((d_i + d_j)/2).
   double max_overlap_m() const { return max_overlap_m_; }
   double max_overlap_spacings() const { return max_overlap_sp_; }
@@ -125,7 +133,10 @@ class Contact {
            csph::capacity_bytes(colour_) + csph::capacity_bytes(normal_) + csph::capacity_bytes(force_) +
            csph::capacity_bytes(penetration_) + csph::capacity_bytes(overlap_) + csph::capacity_bytes(stiff_) +
            csph::capacity_bytes(dashpot_) + csph::capacity_bytes(wsum_) + csph::capacity_bytes(body_force_z_) +
-           csph::capacity_bytes(E_) + csph::capacity_bytes(phi_) + csph::capacity_bytes(kown_) +
+           csph::capacity_bytes(E_) + csph::capacity_bytes(phi_) + csph::capacity_bytes(phis_) +
+           csph::capacity_bytes(psi_) + csph::capacity_bytes(vpow_) +
+           csph::capacity_bytes(chi_) + csph::capacity_bytes(kbar_) + csph::capacity_bytes(dbar_) +
+           csph::capacity_bytes(kown_) +
            csph::capacity_bytes(cown_) + csph::capacity_bytes(gabs_);
   }
 
@@ -152,13 +163,16 @@ class Contact {
   std::vector<double> penetration_, overlap_;
   std::vector<double> stiff_, dashpot_;  // per particle: Σ k, Σ c of its acting pairs
   std::vector<double> wsum_;             // signed_gap: S_i
-  // colour_potential, per particle and other body (index i·bodies + b): φ = ∂U/∂c, the spring's
-  // and the dashpot's stiffness of the particle's own energy, Σ_j V_j |∇_i W_ij|.
-  std::vector<double> phi_, kown_, cown_, gabs_;
+  // colour_potential, per particle and other body (index i·bodies + b): φ = ∂U/∂c, ψ and χ (the
+  // energy's derivatives by B's mean modulus and spacing, over c), those means, the spring's and
+  // the dashpot's stiffness of the particle's own energy, Σ_j V_j |∇_i W_ij|.
+  std::vector<double> phi_, phis_, psi_, chi_, kbar_, dbar_, kown_, cown_, gabs_;
+  std::vector<double> vpow_;  // per particle: its energies' ∂U/∂V_j V̇_j
   std::vector<double> body_force_z_;
   int active_pairs_ = 0;
   double damping_power_ = 0.0;
   double spring_energy_ = 0.0;
+  double volume_power_ = 0.0;
   double max_overlap_m_ = 0.0, max_overlap_sp_ = 0.0;
   int max_overlap_particle_ = -1;
   double stable_dt_ = std::numeric_limits<double>::infinity();
