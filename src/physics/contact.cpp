@@ -690,6 +690,65 @@ void Contact::compute(ParticleSet& ps, const NeighborList& same_body) {
       }
     }
   }
+  engagement_limit(ps);
+}
+
+// The step must also hold for a pair that starts acting within it. A particle without an acting
+// pair takes, on its first, a whole face's stiffness at once (the signed gap's share w/S is 1 for
+// a particle's only pair; the colour potential's (dδ/dc)²|∇c|² jumps from 0 to a face's), and the
+// step it enters on was chosen without it: at penalty_scale 30 that step was 5× the spring's
+// 2/ω, the entering pairs were thrown back with more energy than they came with, and the rods
+// went unstable within 1 µs at any time.cfl (docs/stability.md, "A stiff penalty"). So each such
+// particle approaching a particle of another body, which can act within Eq. 21's reach (the
+// largest reach of any formulation's pair), limits the step to the longer of the time it takes
+// to reach it at the present closing speed and the damped spring's limit with the face's
+// stiffness k = penalty_scale·K·A_i/d0 and dashpot c = penalty_scale·Z*·A_i (K and Z* the signed
+// gap's: the harmonic mean of the two moduli and the series impedance; A_i = V_i/d_i): the
+// steady face's spring of the signed gap, an upper bound of the paper's (whose kernel weight
+// carries about a seventh of it) and the colour potential's order. Particles already acting
+// keep their pairs' own limit (compute): a new pair there shares the face they already load.
+void Contact::engagement_limit(const ParticleSet& ps) {
+  const double scale = opt_.penalty_scale;
+  if (!(scale > 0.0)) return;
+  const bool p_wave = opt_.stiffness_coefficient == "p_wave";
+  const bool youngs = opt_.stiffness_coefficient == "youngs";
+  for (const int i : near_) {
+    if (stiff_[i] > 0.0 || dashpot_[i] > 0.0) continue;
+    if (!potential_ && !boundary_[i]) continue;
+    double te = std::numeric_limits<double>::infinity();
+    int jn = -1;
+    for (int q = cand_.offset[i]; q < cand_.offset[i + 1]; ++q) {
+      const int j = cand_.index[q];
+      if (!potential_ && !boundary_[j]) continue;
+      const Vec2 r = ps.x[j] - ps.x[i];
+      const double dist = r.norm();
+      const double dmax = std::max(ps.spacing[i], ps.spacing[j]), dmean = 0.5 * (ps.spacing[i] + ps.spacing[j]);
+      const double gap = dist - std::sqrt(0.25 * dmax * dmax + dmean * dmean);  // to Eq. 21's reach
+      const double closing = dist > 0.0 ? (ps.v[i] - ps.v[j]).dot(r) / dist : 0.0;
+      const double t = gap <= 0.0 ? 0.0 : closing > 0.0 ? gap / closing : std::numeric_limits<double>::infinity();
+      if (t < te) {
+        te = t;
+        jn = j;
+      }
+    }
+    if (jn < 0) continue;
+    const int j = jn;
+    const double zi = ps.rho[i] * ps.cs[i], zj = ps.rho[j] * ps.cs[j];
+    const double ki = p_wave ? zi * ps.cs[i] : youngs ? E_[ps.body[i]] : 0.0;
+    const double kj = p_wave ? zj * ps.cs[j] : youngs ? E_[ps.body[j]] : 0.0;
+    const double kmod = ki > 0.0 && kj > 0.0 ? 2.0 * ki * kj / (ki + kj) : 0.0;
+    const double d0 = 0.5 * (ps.spacing[i] + ps.spacing[j]);
+    const double Ai = ps.m[i] / (ps.rho[i] * ps.spacing[i]);
+    const double k = scale * kmod / d0 * Ai, c = scale * zi * zj / (zi + zj) * Ai;
+    const double w = std::sqrt(2.0 * k / ps.m[i]);
+    const double z = w > 0.0 ? c / (ps.m[i] * w) : 0.0;
+    const double dt_spring = w > 0.0 ? 2.0 * (std::sqrt(1.0 + z * z) - z) / w : c > 0.0 ? ps.m[i] / c : te;
+    const double dt = std::max(te, dt_spring);
+    if (dt < stable_dt_) {
+      stable_dt_ = dt;
+      stable_dt_particle_ = i;
+    }
+  }
 }
 
 double Contact::axial_force_on(int b) const {

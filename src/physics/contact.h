@@ -132,6 +132,7 @@ class Contact {
   void paper_forces(const ParticleSet& ps);
   void signed_gap_forces(const ParticleSet& ps);
   void potential_forces(const ParticleSet& ps);
+  void engagement_limit(const ParticleSet& ps);  // the step for a pair about to act
 
   Geometry geometry_;
   double h_;

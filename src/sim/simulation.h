@@ -95,6 +95,8 @@ class Simulation {
   // kFastFactor × the largest initial speed (0 if nothing moved at t = 0). Failed particles that
   // do either are fracture debris, doing what debris does: counted apart (`debris`), not escapes.
   static constexpr double kFastFactor = 3.0;
+  // The largest factor time.cfl may put on the contact's own limit (Contact::stable_dt, choose_dt).
+  static constexpr double kContactCfl = 0.3;
   struct Escapees {
     long isolated = 0, fast = 0, total = 0;  // intact only; total: isolated or fast (once each)
     long debris = 0;                         // failed particles isolated or fast

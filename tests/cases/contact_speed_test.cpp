@@ -206,8 +206,15 @@ TEST_CASE("the contact's time-step limit keeps a stiff penalty stable", "[case][
   // penalty_scale 30 at ±100 m/s: the penalty's spring is 30× stiffer and its period ≈ 5× shorter
   // than a particle's sound crossing; CFL steps then take the contact limit (Contact::stable_dt)
   // and the run stays stable and conservative. The same at the sound-speed step, fixed, runs
-  // above that limit: the summary warns of it.
-  const SceneDesc sc = rods(100.0, "wendland_c2", 1e-6, {"contact.penalty_scale=30"});
+  // above that limit: the summary warns of it. The rods start 20 µm apart: touching, the
+  // anisotropic lattice's faces (spacing √(dr·dz) = 0.123 mm, 0.121 mm apart) start inside each
+  // other's springs, which at penalty 30 hold 5.3 % of the impact energy at t = 0 and let it go
+  // loaded (energy error 3.5 %, with or without the engagement limit; docs/stability.md, "A stiff
+  // penalty"). Apart, before the engagement limit the run went unstable at step 46 (the step the
+  // first pairs acted on was the viscous one); now energy error 3.1e-3.
+  const SceneDesc sc = rods(100.0, "wendland_c2", 1e-6,
+                            {"contact.penalty_scale=30", "bodies.0.shape.center=[0, -0.01001]",
+                             "bodies.1.shape.center=[0, 0.01001]"});
   Simulation sim(sc);
   const RunResult r = test::run_driver(sim, "stiff_penalty_cfl");
   const json s = read_json(std::string(CSPH_BINARY_DIR) + "/stiff_penalty_cfl/summary.json");
@@ -223,6 +230,48 @@ TEST_CASE("the contact's time-step limit keeps a stiff penalty stable", "[case][
   const json s2 = read_json(std::string(CSPH_BINARY_DIR) + "/stiff_penalty_fixed/summary.json");
   CHECK(sim2.fixed_dt_over_contact() > 0);
   CHECK(s2["warnings"].dump().find("stability limit") != std::string::npos);
+}
+
+TEST_CASE("a stiff penalty at time.cfl 0.9 stays stable: the step holds for pairs about to act", "[case][contact]") {
+  // The paper's rods at ±10 m/s, h = 0.4 mm (656 particles), penalty_scale 30, time.cfl 0.9, the
+  // rods 20 µm apart at t = 0 (touching, an anisotropic lattice's faces start inside each other's
+  // springs: docs/stability.md, "A stiff penalty"). Before the engagement limit
+  // (Contact::engagement_limit) each formulation went unstable within 1.6 µs: the step a pair
+  // first acted on was the viscous one, 5× its spring's 2/ω (paper 1.56 µs, signed gap 0.83 µs,
+  // colour potential 1.02 µs). Checked here to 3 µs (which holds every earlier failure): every
+  // step finite, the balance within 1 % at every step (docs/stability.md's "stable"; measured
+  // 5.0e-4, 3.6e-3, 5.4e-3; over 20 µs 2.7e-4, 3.5e-3, 5.8e-3 at the history rows), the contact
+  // setting the steps, and its limit taken at min(cfl, 0.3) of its bound (Simulation::kContactCfl),
+  // not 0.9 (at 0.9 of it the same runs completed with 14-29 % energy error).
+  for (const char* f : {"paper", "signed_gap", "colour_potential"}) {
+    const SceneDesc sc = load_scene(test::config("rod_impact.json"),
+                                    {"checks=[]", "resolution.h=4e-4", "time.dt_s=null", "time.cfl=0.9",
+                                     "time.end_s=3e-6", "threads=1", "contact.penalty_scale=30",
+                                     std::string("contact.formulation=\"") + f + "\"",
+                                     "bodies.0.shape.center=[0, -0.01001]", "bodies.1.shape.center=[0, 0.01001]",
+                                     "output.render.enabled=false"});
+    Simulation sim(sc);
+    const double e0 = sim.energies().total();
+    double worst = 0.0, worst_factor = 0.0;
+    long contact_steps = 0;
+    bool finite = true;
+    while (sim.time() < 3e-6 && finite) {
+      const double bound = sim.contact()->stable_dt();  // the limit the next step is chosen from
+      const StepLimit lim = sim.advance();
+      if (lim.reason == "contact") {
+        ++contact_steps;
+        worst_factor = std::max(worst_factor, lim.dt / bound);
+      }
+      finite = !sim.check().has_value();
+      worst = std::max(worst, std::abs(sim.energies().total() - e0) / e0);
+    }
+    INFO(f << ": " << sim.step() << " steps to " << sim.time() << " s, " << contact_steps
+           << " limited by the contact (largest factor on its bound " << worst_factor << "), energy error " << worst);
+    CHECK(finite);
+    CHECK(worst < 0.01);
+    CHECK(contact_steps > 0);
+    CHECK(worst_factor <= Simulation::kContactCfl * (1 + 1e-12));
+  }
 }
 
 TEST_CASE("the paper's formulation is unchanged: its penetration folds over past the centres", "[case][contact]") {
