@@ -397,6 +397,12 @@ SceneDesc parse_scene(const json& doc_in, const std::string& file) {
       time.fail("cfl", "either time.dt_s (fixed step) or time.cfl, not both", nullptr);
   } else {
     sc.cfl = time.number("cfl", 0.3, Bounds::positive(10.0));
+    if (sc.cfl > kMaxCfl) {  // above the measured stability limit (scene.h, kMaxCfl)
+      std::ostringstream limit;
+      limit << kMaxCfl;
+      time.fail("cfl", "at most " + limit.str() + ", the measured stability limit of the CFL factor (bisected "
+                "on configs/rod_impact.json at h = 0.2 mm: docs/stability.md, \"Time step: the CFL limit\")", nullptr);
+    }
   }
   sc.max_steps = time.integer("max_steps", 0, 0, 1L << 40);
 

@@ -172,6 +172,12 @@ struct OutputDesc {
 // The preset a scene without a "preset" key runs (docs/accuracy.md, the validation matrix).
 inline constexpr const char* kDefaultPreset = "paper";
 
+// The largest time.cfl the reader accepts: the measured stability limit of the CFL factor
+// (docs/stability.md, "Time step: the CFL limit"; bisected on configs/rod_impact.json at
+// h = 0.2 mm over 20 µs: 1.625 completes with the energy balance within 0.15 %, 1.75 errs 1.2 %
+// and grows, 1.8125 goes unstable). tests/cases/stability_test.cpp runs 0.9 of it.
+inline constexpr double kMaxCfl = 1.625;
+
 struct SceneDesc {
   std::string file;  // path it was read from (for messages)
   std::string preset;  // the numerical preset its defaults came from (preset_options)

@@ -50,12 +50,14 @@ TEST_CASE("a body in uniform translation keeps its shape", "[case][basic]") {
 
 TEST_CASE("a step far above the stability limit stops the run as unstable, keeping its outputs",
           "[case][basic]") {
-  // Measured on the rod at h = 0.2 mm: CFL 1.0 is stable (energy error 3e-4), 2.0 is not.
+  // Measured on the rod at h = 0.2 mm: CFL 1.0 is stable (energy error 3e-4), 2.0 is not (the
+  // reader now refuses a time.cfl above the measured limit 1.625, so the step is given fixed:
+  // 3.5e-8 s, what CFL 2.0 takes there; it stops at step 90, 3.15 µs).
   // The run must stop with status "unstable", exit code 3, a message naming step, time and a
   // particle, and leave every frame written so far listed in frames.pvd.
   const std::string dir = std::string(CSPH_BINARY_DIR) + "/unstable_run";
   SceneDesc sc = load_scene(std::string(CSPH_SOURCE_DIR) + "/configs/rod_impact.json",
-                            {"resolution.h=2e-4", "time.dt_s=null", "time.cfl=2.0", "time.end_s=1.2e-5",
+                            {"resolution.h=2e-4", "time.dt_s=3.5e-8", "time.end_s=1.2e-5",
                              "output.render.enabled=false"});
   Simulation sim(sc);
   const RunResult r = test::run_driver(sim, "unstable_run");

@@ -303,23 +303,26 @@ struct CliRun {
   fs::path dir;
 };
 
-CliRun csph_run_rod(double cfl, const std::string& dir_name) {
+// `step`: "time.cfl=C" (CFL steps) or "time.dt_s=DT" (a fixed step).
+CliRun csph_run_rod(const std::string& step, const std::string& dir_name) {
   const fs::path dir = fs::path(CSPH_BINARY_DIR) / dir_name;
   fs::remove_all(dir);
   const fs::path err = fs::path(CSPH_BINARY_DIR) / (dir_name + ".stderr");
   const std::string cmd = std::string("\"") + CSPH_EXECUTABLE + "\" run \"" + test::config("rod_impact.json") +
                           "\" --out \"" + dir.string() +
-                          "\" --quiet --no-render --set resolution.h=2e-4 --set time.dt_s=null --set time.cfl=" +
-                          json(cfl).dump() + " --set time.end_s=2e-5 2> \"" + err.string() + "\"";
+                          "\" --quiet --no-render --set resolution.h=2e-4 --set time.dt_s=null --set " + step +
+                          " --set time.end_s=2e-5 2> \"" + err.string() + "\"";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(err), dir};
 }
 
 }  // namespace
 
-TEST_CASE("CFL: 0.9 of the measured limit completes; 3x the limit stops as unstable with its outputs intact",
+TEST_CASE("CFL: 0.9 of the measured limit completes, above it is refused; 3x the limit's step stops as unstable "
+          "with its outputs intact",
           "[case][stability]") {
-  const CliRun ok = csph_run_rod(0.9 * kCflLimit, "cfl_below_limit");
+  CHECK(kMaxCfl == kCflLimit);  // the scene reader refuses what this measurement says is unstable
+  const CliRun ok = csph_run_rod("time.cfl=" + json(0.9 * kCflLimit).dump(), "cfl_below_limit");
   INFO(ok.err);
   CHECK(ok.exit_code == 0);
   const json ok_summary = json::parse(read_text(ok.dir / "summary.json"));
@@ -338,7 +341,17 @@ TEST_CASE("CFL: 0.9 of the measured limit completes; 3x the limit stops as unsta
   REQUIRE(out.contains("longest_step_descheduled_s"));
   CHECK(out["longest_frame_stall_descheduled_s"].get<double>() <= out["longest_frame_stall_s"].get<double>());
 
-  const CliRun bad = csph_run_rod(3 * kCflLimit, "cfl_above_limit");
+  // A time.cfl above the limit is refused (exit 2, naming the key, the limit and where it was
+  // measured), and so writes nothing.
+  const CliRun refused = csph_run_rod("time.cfl=" + json(1.01 * kCflLimit).dump(), "cfl_above_limit_refused");
+  INFO(refused.err);
+  CHECK(refused.exit_code == 2);
+  for (const char* word : {"rod_impact.json", "time.cfl", "at most 1.625", "docs/stability.md"})
+    CHECK(refused.err.find(word) != std::string::npos);
+  CHECK_FALSE(fs::exists(refused.dir / "summary.json"));
+  // A run above the limit, as a fixed step: 3x the step CFL 1.625 takes at h = 0.2 mm (2.85e-8 s,
+  // limited by viscosity; CFL 4.875 took 8.54e-8 s and stopped at step 4, as this one does).
+  const CliRun bad = csph_run_rod("time.dt_s=8.5e-8", "cfl_above_limit");
   INFO(bad.err);
   CHECK(bad.exit_code == 3);
   // The message names the step, the time and the particle that went wrong (on stderr and in

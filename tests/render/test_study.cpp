@@ -40,13 +40,14 @@ const std::string kCoarse = " --set resolution.h=4e-4 --set time.dt_s=null --set
 TEST_CASE("csph study: a row a run, failed runs included, and the error-vs-time plot", "[render][study]") {
   no_display();
   const fs::path out = temp_dir("study") / "grid";
-  // CFL 5 is far above the limit (2.0 already blows up within 90 steps, docs/accuracy.md).
-  REQUIRE(run_csph("study " + kRod + kCoarse + " --vary time.cfl=0.3,5 --vary resolution.nph=1.65 --out \"" +
+  // A fixed step of 2e-7 s is far above the limit (the scene reader refuses a time.cfl above the
+  // measured 1.625; at h = 0.4 mm CFL 0.3 takes about 1e-8 s): the run stops at step 3.
+  REQUIRE(run_csph("study " + kRod + kCoarse + " --vary time.dt_s=1e-8,2e-7 --vary resolution.nph=1.65 --out \"" +
                out.string() + "\" --quiet") == 0);
   const auto rows = csph::test::read_csv_rows((out / "study.csv").string());
   REQUIRE(rows.size() == 2);
-  CHECK(rows[0].at("time.cfl") == "0.3");
-  CHECK(rows[1].at("time.cfl") == "5");
+  CHECK(std::stod(rows[0].at("time.dt_s")) == Approx(1e-8));
+  CHECK(std::stod(rows[1].at("time.dt_s")) == Approx(2e-7));
   CHECK(rows[0].at("status") == "completed");
   CHECK(rows[1].at("status") == "unstable");
   CHECK(rows[1].at("exit_code") == "3");
