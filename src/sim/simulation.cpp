@@ -446,9 +446,10 @@ StepLimit Simulation::choose_dt() const {
   // The penalty's own stability limit (Contact::stable_dt), from the pairs of the last evaluation
   // and those about to act. It is its damped spring's exact bound for this integrator, where
   // h/(c + |v|) lies a factor 1.6 under the measured bound (docs/stability.md), so time.cfl's
-  // factor on it is capped at kContactCfl: the paper's rods at penalty_scale 30, h = 0.4 mm, a
-  // contact-limited step at 0.9 of the bound completed with 14-22 % energy error, at 0.5 with
-  // 0.3-1.1 %, at 0.3 (the default CFL, so the default is unchanged) 0.03-0.35 %.
+  // factor on it is capped at kContactCfl: the paper's rods at penalty_scale 30, h = 0.4 mm, with
+  // contact-limited steps at 0.9 of the bound completed with 14-29 % energy error, at 0.5 with
+  // 0.3-1.1 %, at 0.3 (the default CFL, so the default is unchanged) 0.03-0.35 % (paper, signed
+  // gap; docs/stability.md, "A stiff penalty").
   if (contact_) {
     const double dc = contact_->stable_dt() * std::min(scene_.cfl, kContactCfl);
     if (dc < best.dt) best = {dc, "contact", contact_->stable_dt_particle()};

@@ -246,7 +246,7 @@ TEST_CASE("a stiff penalty at time.cfl 0.9 stays stable: the step holds for pair
   for (const char* f : {"paper", "signed_gap", "colour_potential"}) {
     const SceneDesc sc = load_scene(test::config("rod_impact.json"),
                                     {"checks=[]", "resolution.h=4e-4", "time.dt_s=null", "time.cfl=0.9",
-                                     "time.end_s=3e-6", "threads=1", "contact.penalty_scale=30",
+                                     "time.end_s=3e-6", "contact.penalty_scale=30",
                                      std::string("contact.formulation=\"") + f + "\"",
                                      "bodies.0.shape.center=[0, -0.01001]", "bodies.1.shape.center=[0, 0.01001]",
                                      "output.render.enabled=false"});
