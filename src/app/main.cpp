@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
   validate->add_flag("--quiet,-q", validate_quiet, "No report");
   validate->add_flag("--reuse", validate_reuse, "Gather the studies DIR/<case>/ already holds; run only the missing cases");
   validate->footer(
-      "Each case is a csph study over preset=paper,accurate,fast (DIR/<case>/study.csv, health and all).\n"
+      "Each case is a csph study over the presets of the matrix file (DIR/<case>/study.csv, health and all).\n"
       "validation.md ranks the presets by their worst |relative error| over every referenced check (a run\n"
       "not completed or unhealthy counts as unbounded) with their cost against the paper preset's, and\n"
       "names the recommended default: the smallest worst error at no more than 2x the paper's cost.\n"

@@ -74,7 +74,7 @@ Matrix read_matrix(const std::string& path, bool quick, const std::vector<std::s
   m.presets = doc.contains("presets") ? string_list(doc["presets"], path + ": presets") : csph::preset_names();
   for (const auto& p : m.presets)
     if (std::find(csph::preset_names().begin(), csph::preset_names().end(), p) == csph::preset_names().end())
-      throw csph::SceneError(path + ": presets: expected names among paper, accurate, fast, got \"" + p + "\"");
+      throw csph::SceneError(path + ": presets: expected names among paper, accurate, robust, fast, got \"" + p + "\"");
   const fs::path base = fs::path(path).parent_path();
   for (std::size_t k = 0; k < doc["cases"].size(); ++k) {
     const json& c = doc["cases"][k];

@@ -169,8 +169,11 @@ struct OutputDesc {
   long checkpoint_every_steps = 0;
 };
 
-// The preset a scene without a "preset" key runs (docs/accuracy.md, the validation matrix).
-inline constexpr const char* kDefaultPreset = "paper";
+// The preset a scene without a "preset" key runs: the one the validation matrix recommends, the
+// smallest worst-case error at no more than twice the paper preset's cost (docs/accuracy.md;
+// docs/validation_matrix.md: "robust", healthy in all 8 cases, worst error 45.8 % on the flyer
+// plate's axis, at 1.01x the paper's particle-steps).
+inline constexpr const char* kDefaultPreset = "robust";
 
 // The largest time.cfl the reader accepts: the measured stability limit of the CFL factor
 // (docs/stability.md, "Time step: the CFL limit"; bisected on configs/rod_impact.json at
