@@ -33,7 +33,7 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
                const std::vector<std::string>& sets, const std::string& out_dir, int jobs, bool quiet,
                const std::string& figure_format);
 int validate_main(const std::string& matrix_path, bool quick, const std::string& out_dir,
-                  const std::vector<std::string>& only, int jobs, bool quiet, bool reuse);
+                  const std::vector<std::string>& only, int jobs, bool quiet, bool reuse, bool convergence);
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
   // --- validate ---
   std::string validate_matrix = "configs/validation/matrix.json", validate_out;
   std::vector<std::string> validate_cases;
-  bool validate_quick = false, validate_quiet = false, validate_reuse = false;
+  bool validate_quick = false, validate_quiet = false, validate_reuse = false, validate_convergence = false;
   int validate_jobs = 0;
   auto* validate = app.add_subcommand(
       "validate", "The validation matrix: each case under each preset; DIR/validation.md, .csv and .png");
@@ -153,6 +153,9 @@ int main(int argc, char** argv) {
   validate->add_option("--cases", validate_cases, "Only these cases (names in the matrix file)")->delimiter(',');
   validate->add_option("--jobs,-j", validate_jobs, "Runs at once, as for study (default: one single-thread run a core)");
   validate->add_flag("--quiet,-q", validate_quiet, "No report");
+  validate->add_flag("--convergence", validate_convergence,
+                     "Each preset also at 2h and sqrt(2) h: beside each error its grid convergence index and observed\n"
+                     "order, or \"not converged\" (three times the runs)");
   validate->add_flag("--reuse", validate_reuse, "Gather the studies DIR/<case>/ already holds; run only the missing cases");
   validate->footer(
       "Each case is a csph study over the presets of the matrix file (DIR/<case>/study.csv, health and all).\n"
@@ -223,7 +226,7 @@ int main(int argc, char** argv) {
     }
     if (*validate)
       return validate_main(validate_matrix, validate_quick, validate_out, validate_cases, validate_jobs, validate_quiet,
-                           validate_reuse);
+                           validate_reuse, validate_convergence);
     if (*study) return study_main(study_scene, study_vary, study_sets, study_out, study_jobs, study_quiet,
                                        study_figure);
     if (*bench && bench_modules)

@@ -128,8 +128,14 @@ struct Row {
 
 }  // namespace
 
+// A check's grid convergence under one preset (DIR/<case>/convergence.csv, --convergence).
+struct Convergence {
+  double order = NAN, gci = NAN;
+  std::string verdict;
+};
+
 int validate_main(const std::string& matrix_path, bool quick, const std::string& out_dir,
-                  const std::vector<std::string>& only, int jobs, bool quiet, bool reuse) {
+                  const std::vector<std::string>& only, int jobs, bool quiet, bool reuse, bool convergence) {
   const Matrix m = read_matrix(matrix_path, quick, only);
   if (m.cases.empty()) throw csph::SceneError(matrix_path + ": expected at least one case");
   const fs::path dir(out_dir);
@@ -143,20 +149,45 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
   std::string vary = "preset=";
   for (std::size_t p = 0; p < m.presets.size(); ++p) vary += (p ? ",\"" : "\"") + m.presets[p] + "\"";
   std::vector<Row> rows;
+  std::map<std::string, Convergence> conv;  // key case/preset/check
   for (const Case& c : m.cases) {
     if (!quiet) std::fprintf(stderr, "csph validate: %s (%s)\n", c.name.c_str(), c.what.c_str());
     const fs::path cdir = dir / c.name;
+    // --convergence: each preset also at 2h and √2 h, the case's h the finest (its errors are
+    // that run's); the study's convergence.csv gives each check's observed order and GCI.
+    const double h0 = convergence ? csph::load_scene(c.scene, c.sets).h : NAN;
+    std::vector<std::string> varies{vary};
+    if (convergence)
+      varies.push_back("resolution.h=" + csph::fmt17(2.0 * h0) + "," + csph::fmt17(std::sqrt(2.0) * h0) + "," +
+                       csph::fmt17(h0));
     if (!(reuse && fs::exists(cdir / "study.csv", ec))) {
-      const int rc = study_main(c.scene, {vary}, c.sets, cdir.string(), jobs, true, "png");
+      const int rc = study_main(c.scene, varies, c.sets, cdir.string(), jobs, true, "png");
       if (rc != 0 && rc != 1) return rc;  // interrupted
     }
+    if (convergence && fs::exists(cdir / "convergence.csv", ec)) {
+      const csph::TextCsv cv = csph::read_text_csv((cdir / "convergence.csv").string());
+      const long kp = cv.column("preset"), km = cv.column("metric"), ko = cv.column("observed_order"),
+                 kg = cv.column("gci_fine"), kv = cv.column("verdict");
+      if (kp >= 0 && km >= 0 && kv >= 0)
+        for (const auto& r : cv.rows) {
+          std::string metric = r[km];
+          if (metric.size() > 6 && metric.compare(metric.size() - 6, 6, ".value") == 0) metric.resize(metric.size() - 6);
+          Convergence g;
+          g.verdict = r[kv];
+          if (ko >= 0 && !r[ko].empty()) g.order = std::stod(r[ko]);
+          if (kg >= 0 && !r[kg].empty()) g.gci = std::stod(r[kg]);
+          conv[c.name + "/" + r[kp] + "/" + metric] = g;
+        }
+    }
     const csph::TextCsv study = csph::read_text_csv((cdir / "study.csv").string());
+    const long kh0 = study.column("resolution.h");
     const long kr = study.column("run"), kp = study.column("preset"), ks = study.column("status"),
                kh = study.column("health"), kn = study.column("particles"), kt = study.column("steps"),
                kw = study.column("wall_s");
     if (kr < 0 || kp < 0 || ks < 0 || kh < 0)
       throw csph::IoError((cdir / "study.csv").string() + ": expected run, preset, status and health columns");
     for (const auto& r : study.rows) {
+      if (convergence && kh0 >= 0 && !(std::abs(std::stod(r[kh0]) - h0) <= 1e-9 * h0)) continue;  // a coarser run
       Row row;
       row.case_name = c.name;
       row.preset = r[kp];
@@ -284,7 +315,12 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
         }
     md << "\n";
   }
-  md << "\n## Every check\n\n| case | check | reference |";
+  md << "\n## Every check\n\n"
+     << (convergence ? "Each error is the finest run's (the case's h); beside it the fine-grid convergence index "
+                       "and observed order over h, √2 h and 2h (Celik et al. 2008; `csph study`'s convergence.csv), "
+                       "or \"not converged\" where the order cannot be measured.\n\n"
+                     : "")
+     << "| case | check | reference |";
   for (const auto& p : m.presets) md << " " << p << " |";
   md << "\n|---|---|---|";
   for (std::size_t p = 0; p < m.presets.size(); ++p) md << "---|";
@@ -315,6 +351,14 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
                 else if (std::isfinite(v)) std::snprintf(b, sizeof b, "%.4g", v);
                 else std::snprintf(b, sizeof b, "no value");
                 s = b;
+                if (const auto g = conv.find(c.name + "/" + p + "/" + n); g != conv.end()) {
+                  char q[96];
+                  if (std::isfinite(g->second.gci))
+                    std::snprintf(q, sizeof q, " (GCI %.1f %%, p %.2g)", 100.0 * g->second.gci, g->second.order);
+                  else std::snprintf(q, sizeof q, " (%s)", g->second.verdict.rfind("not converged", 0) == 0
+                                                                ? "not converged" : g->second.verdict.c_str());
+                  s += q;
+                }
               }
         md << " " << s << " |";
       }
