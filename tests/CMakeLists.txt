@@ -33,7 +33,7 @@ set_tests_properties(cases_long PROPERTIES LABELS "long" DISABLED $<NOT:$<BOOL:$
 # The default suite holds no [!mayfail] test (known gaps are [long]; docs/known_gaps.md).
 add_test(NAME no_mayfail COMMAND ${CMAKE_COMMAND} "-DBINARIES=$<TARGET_FILE:csph_unit_tests>;$<TARGET_FILE:csph_case_tests>"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/no_mayfail.cmake)
-set_tests_properties(no_mayfail PROPERTIES LABELS "unit")
+set_tests_properties(no_mayfail PROPERTIES LABELS "case")  # not "unit": the sanitizer pass builds no case tests
 
 # The validation matrix at its quick size (docs/accuracy.md): every case under every preset
 # completes (exit 0, or 1 when some completed run fails its health: the presets' known gaps,

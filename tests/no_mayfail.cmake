@@ -3,6 +3,9 @@
 # Run by ctest as: cmake -DBINARIES="a;b" -P no_mayfail.cmake
 set(bad "")
 foreach(bin ${BINARIES})
+  if(NOT EXISTS ${bin})
+    message(FATAL_ERROR "${bin}: no such test binary (build it first)")
+  endif()
   execute_process(COMMAND ${bin} "~[long]" --list-tags RESULT_VARIABLE rc OUTPUT_VARIABLE tags)
   foreach(tag "[!mayfail]" "[!shouldfail]")
     string(FIND "${tags}" "${tag}" pos)
