@@ -116,12 +116,7 @@ std::string value_text(const std::string& json_text) {
   return v.is_string() ? v.get<std::string>() : v.dump();
 }
 
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
+using csph::csv_cell;
 
 std::string number_cell(const json& v) {
   if (!v.is_number()) return "";

@@ -104,12 +104,7 @@ double number_or_nan(const json& j) { return j.is_number() ? j.get<double>() : N
 
 std::string cell(double v) { return std::isfinite(v) ? csph::fmt17(v) : ""; }
 
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
+using csph::csv_cell;
 
 std::string percent(double e) {
   if (!std::isfinite(e)) return "—";
@@ -126,13 +121,92 @@ struct Row {
   double worst = NAN;           // largest |relative_error| of its referenced checks (∞: failed)
 };
 
-}  // namespace
 
 // A check's grid convergence under one preset (DIR/<case>/convergence.csv, --convergence).
 struct Convergence {
   double order = NAN, gci = NAN;
   std::string verdict;
 };
+
+// DIR/validation.csv: one row a check and run (a run without checks: one row, the check's cells empty).
+void write_validation_csv(const std::string& path, const std::vector<Row>& rows) {
+  std::ostringstream csv;
+  csv << "case,preset,status,health,particles,steps,particle_steps,wall_s,check,value,reference,relative_error,"
+         "tolerance,pass\n";
+  for (const Row& r : rows) {
+    const std::string head = r.case_name + "," + r.preset + "," + r.status + "," + csv_cell(r.health) + "," +
+                             cell(r.particles) + "," + cell(r.steps) + "," + cell(r.particles * r.steps) + "," +
+                             cell(r.wall_s);
+    if (r.checks.empty()) csv << head << ",,,,,,\n";
+    for (const auto& ck : r.checks) {
+      const json pass = ck.value("pass", json());
+      csv << head << "," << csv_cell(ck.value("name", std::string())) << "," << cell(number_or_nan(ck.value("value", json())))
+          << "," << cell(number_or_nan(ck.value("reference", json()))) << ","
+          << cell(number_or_nan(ck.value("relative_error", json()))) << ","
+          << cell(number_or_nan(ck.value("tolerance", json()))) << ","
+          << (pass.is_boolean() ? (pass.get<bool>() ? "1" : "0") : "") << "\n";
+    }
+  }
+  csph::write_file_atomic(path, csv.str());
+}
+
+// The "Every check" table of validation.md: a row a case's check, a column a preset (its relative
+// error, or its value without a reference; with --convergence its GCI and order beside it).
+void write_check_table(std::ostringstream& md, const Matrix& m, const std::vector<Row>& rows,
+                       const std::map<std::string, Convergence>& conv, bool convergence) {
+  md << "\n## Every check\n\n"
+     << (convergence ? "Each error is the finest run's (the case's h); beside it the fine-grid convergence index "
+                       "and observed order over h, √2 h and 2h (Celik et al. 2008; `csph study`'s convergence.csv), "
+                       "or \"not converged\" where the order cannot be measured.\n\n"
+                     : "")
+     << "| case | check | reference |";
+  for (const auto& p : m.presets) md << " " << p << " |";
+  md << "\n|---|---|---|";
+  for (std::size_t p = 0; p < m.presets.size(); ++p) md << "---|";
+  md << "\n";
+  for (const Case& c : m.cases) {
+    std::vector<std::string> names;
+    json refs = json::object();
+    for (const Row& r : rows)
+      if (r.case_name == c.name)
+        for (const auto& ck : r.checks) {
+          const std::string n = ck.value("name", std::string());
+          if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+          refs[n] = ck.value("reference", json());
+        }
+    for (const auto& n : names) {
+      md << "| " << c.name << " | " << n << " | " << (refs[n].is_number() ? csph::fmt17(refs[n].get<double>()) : "—")
+         << " |";
+      for (const auto& p : m.presets) {
+        std::string s = "—";
+        for (const Row& r : rows)
+          if (r.case_name == c.name && r.preset == p)
+            for (const auto& ck : r.checks)
+              if (ck.value("name", std::string()) == n) {
+                const double e = number_or_nan(ck.value("relative_error", json()));
+                const double v = number_or_nan(ck.value("value", json()));
+                char b[64];
+                if (std::isfinite(e)) std::snprintf(b, sizeof b, "%+.1f %%", 100.0 * e);
+                else if (std::isfinite(v)) std::snprintf(b, sizeof b, "%.4g", v);
+                else std::snprintf(b, sizeof b, "no value");
+                s = b;
+                if (const auto g = conv.find(c.name + "/" + p + "/" + n); g != conv.end()) {
+                  char q[96];
+                  if (std::isfinite(g->second.gci))
+                    std::snprintf(q, sizeof q, " (GCI %.1f %%, p %.2g)", 100.0 * g->second.gci, g->second.order);
+                  else std::snprintf(q, sizeof q, " (%s)", g->second.verdict.rfind("not converged", 0) == 0
+                                                                ? "not converged" : g->second.verdict.c_str());
+                  s += q;
+                }
+              }
+        md << " " << s << " |";
+      }
+      md << "\n";
+    }
+  }
+}
+
+}  // namespace
 
 int validate_main(const std::string& matrix_path, bool quick, const std::string& out_dir,
                   const std::vector<std::string>& only, int jobs, bool quiet, bool reuse, bool convergence) {
@@ -220,25 +294,7 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
     }
   }
 
-  // validation.csv: one row a check and run.
-  std::ostringstream csv;
-  csv << "case,preset,status,health,particles,steps,particle_steps,wall_s,check,value,reference,relative_error,"
-         "tolerance,pass\n";
-  for (const Row& r : rows) {
-    const std::string head = r.case_name + "," + r.preset + "," + r.status + "," + csv_text(r.health) + "," +
-                             cell(r.particles) + "," + cell(r.steps) + "," + cell(r.particles * r.steps) + "," +
-                             cell(r.wall_s);
-    if (r.checks.empty()) csv << head << ",,,,,,\n";
-    for (const auto& ck : r.checks) {
-      const json pass = ck.value("pass", json());
-      csv << head << "," << csv_text(ck.value("name", std::string())) << "," << cell(number_or_nan(ck.value("value", json())))
-          << "," << cell(number_or_nan(ck.value("reference", json()))) << ","
-          << cell(number_or_nan(ck.value("relative_error", json()))) << ","
-          << cell(number_or_nan(ck.value("tolerance", json()))) << ","
-          << (pass.is_boolean() ? (pass.get<bool>() ? "1" : "0") : "") << "\n";
-    }
-  }
-  csph::write_file_atomic((dir / "validation.csv").string(), csv.str());
+  write_validation_csv((dir / "validation.csv").string(), rows);
 
   // Per preset: the worst error over the matrix, its case, the cost.
   struct Total {
@@ -315,56 +371,7 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
         }
     md << "\n";
   }
-  md << "\n## Every check\n\n"
-     << (convergence ? "Each error is the finest run's (the case's h); beside it the fine-grid convergence index "
-                       "and observed order over h, √2 h and 2h (Celik et al. 2008; `csph study`'s convergence.csv), "
-                       "or \"not converged\" where the order cannot be measured.\n\n"
-                     : "")
-     << "| case | check | reference |";
-  for (const auto& p : m.presets) md << " " << p << " |";
-  md << "\n|---|---|---|";
-  for (std::size_t p = 0; p < m.presets.size(); ++p) md << "---|";
-  md << "\n";
-  for (const Case& c : m.cases) {
-    std::vector<std::string> names;
-    json refs = json::object();
-    for (const Row& r : rows)
-      if (r.case_name == c.name)
-        for (const auto& ck : r.checks) {
-          const std::string n = ck.value("name", std::string());
-          if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
-          refs[n] = ck.value("reference", json());
-        }
-    for (const auto& n : names) {
-      md << "| " << c.name << " | " << n << " | " << (refs[n].is_number() ? csph::fmt17(refs[n].get<double>()) : "—")
-         << " |";
-      for (const auto& p : m.presets) {
-        std::string s = "—";
-        for (const Row& r : rows)
-          if (r.case_name == c.name && r.preset == p)
-            for (const auto& ck : r.checks)
-              if (ck.value("name", std::string()) == n) {
-                const double e = number_or_nan(ck.value("relative_error", json()));
-                const double v = number_or_nan(ck.value("value", json()));
-                char b[64];
-                if (std::isfinite(e)) std::snprintf(b, sizeof b, "%+.1f %%", 100.0 * e);
-                else if (std::isfinite(v)) std::snprintf(b, sizeof b, "%.4g", v);
-                else std::snprintf(b, sizeof b, "no value");
-                s = b;
-                if (const auto g = conv.find(c.name + "/" + p + "/" + n); g != conv.end()) {
-                  char q[96];
-                  if (std::isfinite(g->second.gci))
-                    std::snprintf(q, sizeof q, " (GCI %.1f %%, p %.2g)", 100.0 * g->second.gci, g->second.order);
-                  else std::snprintf(q, sizeof q, " (%s)", g->second.verdict.rfind("not converged", 0) == 0
-                                                                ? "not converged" : g->second.verdict.c_str());
-                  s += q;
-                }
-              }
-        md << " " << s << " |";
-      }
-      md << "\n";
-    }
-  }
+  write_check_table(md, m, rows, conv, convergence);
   csph::write_file_atomic((dir / "validation.md").string(), md.str());
 
 #ifdef CSPH_HAVE_RENDER

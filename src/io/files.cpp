@@ -73,6 +73,13 @@ double memory_guard_bytes() {
   return 0.8 * double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
 }
 
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
 std::string fmt17(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);

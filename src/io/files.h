@@ -46,5 +46,8 @@ double memory_guard_bytes();
 
 // Number formatting with full double precision (17 significant digits).
 std::string fmt17(double v);
+// A CSV cell (RFC 4180): as it is, or in double quotes with "" for a quote when it holds a
+// comma, a quote or a line end (read back by run_files.h's parse_text_csv).
+std::string csv_cell(const std::string& s);
 
 }  // namespace csph
