@@ -1,7 +1,8 @@
 // csph study: runs one scene over the grid of values given with --vary (the product of the
 // lists), each run a child `csph run` process in DIR/run_NNN/ (its normal outputs, no PNG
 // frames, its log in DIR/logs/run_NNN.log), then writes DIR/study.csv (one row a run: the varied
-// values, cost, status and each scene check's value and relative error) and DIR/study.png (the
+// values, cost, status and each scene check's value and relative error), the same as a Markdown
+// table in DIR/study.md, and DIR/study.png (the
 // checks' |relative error| against wall time, log axes, the Pareto front marked). Each row also
 // carries the run's health (run/study_health.h: escaped particles, overlap, energy error and
 // created energy, warnings, "ok" or "fail: …"). A study over three or more values of
@@ -275,6 +276,51 @@ void write_study_csv(const fs::path& path, const std::vector<Axis>& axes, const 
   csph::write_file_atomic(path.string(), o.str());
 }
 
+// DIR/study.md: the study as one Markdown table (a row a run: the varied values, its cost, each
+// check's value with its relative error, the worst, the health), for docs that show a study:
+// scripts/regen_tables.sh splices it between markers, so no such table is typed.
+void write_study_md(const fs::path& path, const std::vector<Axis>& axes, const std::vector<Run>& runs,
+                    const std::vector<std::string>& names, const std::vector<double>& worst) {
+  std::ostringstream o;
+  o << "|";
+  for (const auto& a : axes) o << " " << a.key << " |";
+  o << " particles | steps | wall s | CPU s |";
+  for (const auto& n : names) o << " " << n << " |";
+  o << " max err | health |\n|";
+  for (std::size_t k = 0; k < axes.size() + 6 + names.size(); ++k) o << "---|";
+  o << "\n";
+  const auto num = [](const json& v, const char* f) {
+    if (!v.is_number()) return std::string("—");
+    char b[48];
+    std::snprintf(b, sizeof b, f, v.get<double>());
+    return std::string(b);
+  };
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const Run& r = runs[k];
+    const json& s = r.summary.is_object() ? r.summary : json::object();
+    o << "|";
+    for (const auto& v : r.values) o << " " << value_text(v) << " |";
+    o << " " << num(s.value("particles", json()), "%.0f") << " | " << num(s.value("steps", json()), "%.0f") << " | "
+      << num(std::isfinite(r.wall_s) ? json(r.wall_s) : json(), "%.0f") << " | "
+      << num(std::isfinite(r.cpu_s) ? json(r.cpu_s) : json(), "%.0f") << " |";
+    for (const auto& n : names) {
+      const json* c = check_row(r, n);
+      std::string cellv = c ? num((*c)["value"], "%.4g") : "—";
+      if (c && (*c)["relative_error"].is_number()) {
+        char b[32];
+        std::snprintf(b, sizeof b, " (%+.1f %%)", 100.0 * (*c)["relative_error"].get<double>());
+        cellv += b;
+      }
+      o << " " << cellv << " |";
+    }
+    char w[32] = "—";
+    if (std::isfinite(worst[k])) std::snprintf(w, sizeof w, "%.1f %%", 100.0 * worst[k]);
+    const std::string health = r.status == "completed" ? csph::run_health(s, r.status).health : r.status;
+    o << " " << w << " | " << health << " |\n";
+  }
+  csph::write_file_atomic(path.string(), o.str());
+}
+
 // The convergence verdict of a study over resolution.h (axis `h_axis`, three or more values):
 // the runs grouped by the other axes' values; in each group, for each check's value, the three
 // finest completed runs with a value (distinct h) through csph::grid_convergence (Celik et al.
@@ -498,6 +544,7 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
   }
   const std::vector<bool> front = csph::pareto_front(wall, worst);
   write_study_csv(dir / "study.csv", axes, runs, names, worst, front);
+  write_study_md(dir / "study.md", axes, runs, names, worst);
   std::size_t h_axis = axes.size();
   for (std::size_t a = 0; a < axes.size(); ++a)
     if (axes[a].key == "resolution.h" && axes[a].values.size() >= 3) h_axis = a;
