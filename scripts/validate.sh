@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The validation matrix at its full size (configs/validation/matrix.json), and the tables and
 # figure the docs show, regenerated from its output (never typed): docs/validation_matrix.md and
-# media/validation_matrix.png. Usage: bash scripts/validate.sh [--jobs N] [--cases a,b] (the
+# media/validation_matrix.png, and the tables of README.md and docs/accuracy.md between
+# <!-- validation:... --> markers. Usage: bash scripts/validate.sh [--jobs N] [--cases a,b] (the
 # arguments go to csph validate). Runs in runs/validate/ (removed first, unless --reuse). Hours on 2 cores at
 # the full size; `csph validate --quick --out DIR` is the seconds-a-run smoke test.
 set -euo pipefail
@@ -16,11 +17,10 @@ rc=0
   cat runs/validate/validation.md
 } > docs/validation_matrix.md
 [ -f runs/validate/validation.png ] && cp runs/validate/validation.png media/validation_matrix.png
-# README's block between the markers: the presets' table (its first table), the recommended first.
-table=$(awk '/^\| preset /{on=1} on&&/^\|/{print} on&&!/^\|/{exit}' runs/validate/validation.md)
-awk -v t="$table" '
-  /<!-- validation:begin -->/ {print; print t; skip=1; next}
-  /<!-- validation:end -->/ {skip=0}
-  !skip {print}' README.md > README.md.tmp && mv README.md.tmp README.md
+# README.md's and docs/accuracy.md's tables between <!-- validation:... --> markers
+# (scripts/splice_validation.awk says which), rewritten from the matrix's output.
+for f in README.md docs/accuracy.md; do
+  awk -f scripts/splice_validation.awk runs/validate/validation.md "$f" > "$f.tmp" && mv "$f.tmp" "$f"
+done
 echo "scripts/validate.sh: docs/validation_matrix.md written (csph validate exit $rc)"
 exit 0

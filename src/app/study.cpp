@@ -277,10 +277,12 @@ void write_study_csv(const fs::path& path, const std::vector<Axis>& axes, const 
 }
 
 // DIR/study.md: the study as one Markdown table (a row a run: the varied values, its cost, each
-// check's value with its relative error, the worst, the health), for docs that show a study:
+// check's value with its relative error, the worst, the health; then the convergence table of a
+// study over resolution.h), for docs that show a study:
 // scripts/regen_tables.sh splices it between markers, so no such table is typed.
 void write_study_md(const fs::path& path, const std::vector<Axis>& axes, const std::vector<Run>& runs,
-                    const std::vector<std::string>& names, const std::vector<double>& worst) {
+                    const std::vector<std::string>& names, const std::vector<double>& worst,
+                    const std::string& convergence_md) {
   std::ostringstream o;
   o << "|";
   for (const auto& a : axes) o << " " << a.key << " |";
@@ -318,6 +320,10 @@ void write_study_md(const fs::path& path, const std::vector<Axis>& axes, const s
     const std::string health = r.status == "completed" ? csph::run_health(s, r.status).health : r.status;
     o << " " << w << " | " << health << " |\n";
   }
+  if (!convergence_md.empty())
+    o << "\n## Convergence in resolution.h\n\nThe three finest completed runs of each group (Celik et al. 2008): "
+         "observed order, Richardson extrapolation, fine-grid convergence index.\n\n"
+      << convergence_md;
   csph::write_file_atomic(path.string(), o.str());
 }
 
@@ -325,9 +331,9 @@ void write_study_md(const fs::path& path, const std::vector<Axis>& axes, const s
 // the runs grouped by the other axes' values; in each group, for each check's value, the three
 // finest completed runs with a value (distinct h) through csph::grid_convergence (Celik et al.
 // 2008, run/convergence.h). One row a group and check in DIR/convergence.csv; a short table on
-// stderr unless quiet.
-void write_convergence(const fs::path& path, const std::vector<Axis>& axes, std::size_t h_axis,
-                       const std::vector<Run>& runs, const std::vector<std::string>& names, bool quiet) {
+// stderr unless quiet; returns the same as a Markdown table (for DIR/study.md).
+std::string write_convergence(const fs::path& path, const std::vector<Axis>& axes, std::size_t h_axis,
+                              const std::vector<Run>& runs, const std::vector<std::string>& names, bool quiet) {
   struct Group {
     std::vector<std::string> values;  // the other axes' JSON texts
     std::vector<std::size_t> runs;
@@ -342,7 +348,8 @@ void write_convergence(const fs::path& path, const std::vector<Axis>& axes, std:
     g->runs.push_back(k);
   }
 
-  std::ostringstream o, table;
+  std::ostringstream o, table, md;
+  md << "| group | check | observed order | extrapolated | GCI (fine) | verdict |\n|---|---|---|---|---|---|\n";
   for (std::size_t a = 0; a < axes.size(); ++a)
     if (a != h_axis) o << csv_cell(axes[a].key) << ",";
   o << "metric,h1,h2,h3,f1,f2,f3,observed_order,extrapolated,gci_fine,verdict\n";
@@ -396,14 +403,18 @@ void write_convergence(const fs::path& path, const std::vector<Axis>& axes, std:
                     std::isfinite(c.gci_fine) ? (short_num(100.0 * c.gci_fine) + " %").c_str() : "-",
                     c.verdict.c_str());
       table << line;
+      md << "| " << (group_text.empty() ? "—" : group_text) << " | " << n << " | " << short_num(c.observed_order)
+         << " | " << short_num(c.extrapolated) << " | "
+         << (std::isfinite(c.gci_fine) ? short_num(100.0 * c.gci_fine) + " %" : "—") << " | " << c.verdict << " |\n";
     }
   }
   csph::write_file_atomic(path.string(), o.str());
-  if (quiet) return;
+  if (quiet) return md.str();
   std::fprintf(stderr, "csph study: convergence in resolution.h (the three finest completed runs; Celik et al. 2008): %s\n",
                path.c_str());
   if (names.empty()) std::fprintf(stderr, "  no run reported a check value\n");
   std::fputs(table.str().c_str(), stderr);
+  return md.str();
 }
 
 #ifdef CSPH_HAVE_RENDER
@@ -544,7 +555,6 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
   }
   const std::vector<bool> front = csph::pareto_front(wall, worst);
   write_study_csv(dir / "study.csv", axes, runs, names, worst, front);
-  write_study_md(dir / "study.md", axes, runs, names, worst);
   std::size_t h_axis = axes.size();
   for (std::size_t a = 0; a < axes.size(); ++a)
     if (axes[a].key == "resolution.h" && axes[a].values.size() >= 3) h_axis = a;
@@ -564,7 +574,9 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
         std::fprintf(stderr, "  %s: %s %s\n", r.dir.filename().c_str(), r.status.c_str(), r.message.c_str());
   }
   // The convergence verdict last, after the study's report: the table ends the output.
-  if (h_axis < axes.size()) write_convergence(dir / "convergence.csv", axes, h_axis, runs, names, quiet);
+  std::string convergence_md;
+  if (h_axis < axes.size()) convergence_md = write_convergence(dir / "convergence.csv", axes, h_axis, runs, names, quiet);
+  write_study_md(dir / "study.md", axes, runs, names, worst, convergence_md);
   if (g_study_signal.load() != 0) return 128 + g_study_signal.load();
   return 0;
 }

@@ -113,6 +113,11 @@ std::string percent(double e) {
   return b;
 }
 
+// A preset's column heading: the default preset (the one a scene without "preset" runs) says so.
+std::string column_title(const std::string& preset) {
+  return preset == csph::kDefaultPreset ? preset + " (default)" : preset;
+}
+
 // One run of the matrix: a case under a preset.
 struct Row {
   std::string case_name, preset, status, health;
@@ -152,17 +157,18 @@ void write_validation_csv(const std::string& path, const std::vector<Row>& rows)
 
 // The "Every check" table of validation.md: a row a case's check, a column a preset (its relative
 // error, or its value without a reference; with --convergence its GCI and order beside it).
-void write_check_table(std::ostringstream& md, const Matrix& m, const std::vector<Row>& rows,
-                       const std::map<std::string, Convergence>& conv, bool convergence) {
+void write_check_table(std::ostringstream& md, const Matrix& m, const std::vector<std::string>& columns,
+                       const std::vector<Row>& rows, const std::map<std::string, Convergence>& conv,
+                       bool convergence) {
   md << "\n## Every check\n\n"
      << (convergence ? "Each error is the finest run's (the case's h); beside it the fine-grid convergence index "
                        "and observed order over h, √2 h and 2h (Celik et al. 2008; `csph study`'s convergence.csv), "
                        "or \"not converged\" where the order cannot be measured.\n\n"
                      : "")
      << "| case | check | reference |";
-  for (const auto& p : m.presets) md << " " << p << " |";
+  for (const auto& p : columns) md << " " << column_title(p) << " |";
   md << "\n|---|---|---|";
-  for (std::size_t p = 0; p < m.presets.size(); ++p) md << "---|";
+  for (std::size_t p = 0; p < columns.size(); ++p) md << "---|";
   md << "\n";
   for (const Case& c : m.cases) {
     std::vector<std::string> names;
@@ -175,9 +181,10 @@ void write_check_table(std::ostringstream& md, const Matrix& m, const std::vecto
           refs[n] = ck.value("reference", json());
         }
     for (const auto& n : names) {
-      md << "| " << c.name << " | " << n << " | " << (refs[n].is_number() ? csph::fmt17(refs[n].get<double>()) : "—")
-         << " |";
-      for (const auto& p : m.presets) {
+      char ref[32] = "—";
+      if (refs[n].is_number()) std::snprintf(ref, sizeof ref, "%.5g", refs[n].get<double>());
+      md << "| " << c.name << " | " << n << " | " << ref << " |";
+      for (const auto& p : columns) {
         std::string s = "—";
         for (const Row& r : rows)
           if (r.case_name == c.name && r.preset == p)
@@ -335,34 +342,44 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
       break;
     }
 
+  // The columns of every table below: the default preset first, then the others as ranked.
+  std::vector<std::string> columns;
+  if (std::find(order.begin(), order.end(), csph::kDefaultPreset) != order.end()) columns.push_back(csph::kDefaultPreset);
+  for (const auto& p : order)
+    if (p != csph::kDefaultPreset) columns.push_back(p);
   std::ostringstream md;
   md << "# Validation matrix (" << (quick ? "quick" : "full") << " size)\n\n"
      << "Made by `csph validate" << (quick ? " --quick" : "") << "` from " << matrix_path
      << ". Worst |relative error| over each preset's referenced checks (a run that did not complete, "
         "failed its health or gave no value for a referenced check counts as unbounded, ∞); the presets "
         "ranked by it, then by how many cases are unbounded and the worst bounded error; cost in "
-        "particle-steps, and against the paper preset's.\n\n"
-     << "| preset | worst error | in | cases unbounded | worst bounded error | unhealthy runs | particle-steps | × paper | wall s |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& p : order) {
+        "particle-steps, and against the paper preset's. The default preset's row and column come first.\n\n"
+     << "| preset | rank | worst error | in | cases unbounded | worst bounded error | unhealthy runs | particle-steps | × paper | wall s |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& p : columns) {
     const Total& t = totals[p];
+    const long rank = std::find(order.begin(), order.end(), p) - order.begin() + 1;
+    std::string name = column_title(p);
+    if (p == best) name += " (recommended)";
     char line[512];
-    std::snprintf(line, sizeof line, "| %s%s | %s | %s | %d | %s | %d of %d | %.3g | %.2f | %.1f |\n", p.c_str(),
-                  p == best ? " (recommended)" : "", std::isfinite(t.worst) ? percent(t.worst).c_str() : "∞",
+    std::snprintf(line, sizeof line, "| %s | %ld | %s | %s | %d | %s | %d of %d | %.3g | %.2f | %.1f |\n", name.c_str(),
+                  rank, std::isfinite(t.worst) ? percent(t.worst).c_str() : "∞",
                   t.worst_case.c_str(), t.unbounded, percent(t.worst_finite).c_str(), t.unhealthy, t.runs,
                   t.particle_steps, std::isfinite(paper_cost) && paper_cost > 0 ? t.particle_steps / paper_cost : NAN,
                   t.wall_s);
     md << line;
   }
   md << "\nRecommended default (the smallest worst-case error at no more than 2× the paper preset's cost): **"
-     << best << "**.\n\n## Each case's worst error\n\n| case |";
-  for (const auto& p : m.presets) md << " " << p << " |";
+     << best << "**; the default preset (a scene without `\"preset\"`) is **" << csph::kDefaultPreset << "**"
+     << (best == csph::kDefaultPreset ? "" : " — not the recommended one: src/scene/scene.h kDefaultPreset")
+     << ".\n\n## Each case's worst error\n\n| case |";
+  for (const auto& p : columns) md << " " << column_title(p) << " |";
   md << "\n|---|";
-  for (std::size_t p = 0; p < m.presets.size(); ++p) md << "---|";
+  for (std::size_t p = 0; p < columns.size(); ++p) md << "---|";
   md << "\n";
   for (const Case& c : m.cases) {
     md << "| " << c.name << " |";
-    for (const auto& p : m.presets)
+    for (const auto& p : columns)
       for (const Row& r : rows)
         if (r.case_name == c.name && r.preset == p) {
           std::string s = std::isnan(r.worst) ? "(no reference)" : std::isfinite(r.worst) ? percent(r.worst) : "∞";
@@ -371,7 +388,7 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
         }
     md << "\n";
   }
-  write_check_table(md, m, rows, conv, convergence);
+  write_check_table(md, m, columns, rows, conv, convergence);
   csph::write_file_atomic((dir / "validation.md").string(), md.str());
 
 #ifdef CSPH_HAVE_RENDER

@@ -192,7 +192,7 @@ TEST_CASE("the bracket: points on one side of the limit, overlapping points", "[
     CHECK(f.search_lo == 320.0);
     CHECK(f.search_hi == 330.0);
     CHECK(f.ballistic_limit >= 320.0);
-    CHECK(f.ballistic_limit <= 330.0);
+    CHECK(f.ballistic_limit <= 330.0);  // measured: 330, the upper end (a bound by design, not a tolerance)
   }
   SECTION("a threshold: slow residual speeds count as stopped") {
     const std::vector<BallisticPoint> pts{{200, 0.5}, {300, 1.0}, {400, 150}};
