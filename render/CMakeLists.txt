@@ -16,6 +16,7 @@ find_path(CSPH_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(CSPH_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)  # png_encode.cpp: libpng (Debian libpng-dev)
 if(NOT TARGET nlohmann_json::nlohmann_json)
   find_package(nlohmann_json 3.10 REQUIRED)
 endif()
@@ -54,7 +55,7 @@ target_include_directories(csph_render PRIVATE ${CSPH_OSMESA_INCLUDE_DIR})
 # shared with `csph run --restart` and fuzzed without VTK.
 target_link_libraries(csph_render
   PUBLIC csph_solver CLI11::CLI11 ${CSPH_OSMESA_LIBRARY}
-  PRIVATE ${VTK_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
+  PRIVATE ${VTK_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads PNG::PNG ZLIB::ZLIB)
 
 # The GLX shim's functions must be in the executable's dynamic symbol table so that
 # libGLEW binds to them instead of libGLX's stubs.

@@ -3,7 +3,7 @@
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config
       libvtk9-dev libeigen3-dev libcli11-dev nlohmann-json3-dev catch2
-      libosmesa6-dev libgsl-dev libomp-dev ffmpeg fonts-dejavu-core)
+      libosmesa6-dev libpng-dev libgsl-dev libomp-dev ffmpeg fonts-dejavu-core)
 # `setup.sh --fuzz`: also clang and its libFuzzer runtime (scripts/fuzz.sh).
 [ "${1:-}" = "--fuzz" ] && PKGS+=(clang libclang-rt-14-dev)
 missing=()
