@@ -39,7 +39,10 @@ void CellList::build(const std::vector<Vec2>& x, double radius) {
     throw std::runtime_error("neighbour search: a particle position is not finite");
   // Cells of at least the search radius; coarser if the domain would need far more cells than
   // there are particles (a body flying away must not make the grid explode).
-  double cell = radius;
+  // The cell a hair wider than the radius (1e-9), so that a search at the radius itself reaches
+  // one cell each way with a plain ceil, far from round-off, and a search a hair wider reaches two
+  // (for_each_row_near): no fudge in the reach, no pair missed.
+  double cell = radius * (1.0 + 1e-9);
   const double area = (xmax - xmin + cell) * (ymax - ymin + cell);
   const double max_cells = 4.0 * n + 1024.0;
   if (area / (cell * cell) > max_cells) cell = std::sqrt(area / max_cells);

@@ -51,7 +51,7 @@ class CellList {
   void for_each_row_near(int i, double radius, Range&& f) const {
     const int c = cell_of_[i];
     const int cx = c % ncx_, cy = c / ncx_;
-    const int reach = std::max(1, int(std::ceil((radius + 2.0 * drift_) * inv_cell_ - 1e-12)));
+    const int reach = std::max(1, int(std::ceil((radius + 2.0 * drift_) * inv_cell_)));
     const int gx0 = std::max(0, cx - reach), gx1 = std::min(ncx_ - 1, cx + reach);
     for (int gy = std::max(0, cy - reach); gy <= std::min(ncy_ - 1, cy + reach); ++gy)
       f(cell_start_[gy * ncx_ + gx0], cell_start_[gy * ncx_ + gx1 + 1]);

@@ -181,3 +181,37 @@ TEST_CASE("cell list: a sparse domain's coarsened grid still finds every pair", 
   CHECK(got == want);
   CHECK(sorted);
 }
+
+TEST_CASE("cell list: a search a hair wider than the cells still reaches two cells", "[unit][neighbor]") {
+  // Found in review: the reach was ceil(R/cell − 1e-12), so a search up to 1e-12 wider than the
+  // cell missed pairs two cells apart. The cells are now a hair (1e-9) wider than the build's
+  // radius and the reach a plain ceil (cell_list.cpp build, cell_list.h for_each_row_near). Pairs
+  // straddling two cell borders at distances just under each search radius: one point just below
+  // a border k·c, the other just above (k + m)·c, c = R (1 + 1e-9) the cell.
+  const double R = 0.1, c = R * (1.0 + 1e-9);
+  for (double f : {1.0, 1.0 + 5e-13, 1.0 + 1e-9, (1.0 + 1e-9) * (1.0 + 5e-13), 2.0 * (1.0 + 1e-9) * (1.0 + 5e-13)}) {
+    const double Rs = R * f;
+    std::vector<Vec2> x{Vec2(0.0, 0.0), Vec2(0.0, 1.0)};  // the grid's corner at the origin
+    std::vector<int> body{0, 1};
+    for (int k = 1; k < 8; ++k) {
+      const double a = k * c - 1e-15;  // just inside cell k − 1
+      for (double d : {Rs * (1.0 - 1e-14), Rs * (1.0 - 1e-13), std::nextafter(Rs, 0.0)}) {
+        x.emplace_back(a, 0.3 + 0.1 * k);
+        body.push_back(0);
+        x.emplace_back(a + d, 0.3 + 0.1 * k);
+        body.push_back(1);
+      }
+    }
+    CellList cells;
+    cells.build(x, R);
+    NeighborList nl;
+    const std::vector<unsigned char> active(x.size(), 1);
+    cells.cross_body_neighbors(x, body, active, Rs, nl);
+    bool sorted = false;
+    const Pairs want = brute(x, body, Rs, false, true, false), got = listed(nl, x.size(), sorted);
+    INFO("search " << f << " × the build radius: " << got.size() << " listed, " << want.size()
+                   << " by brute force; missing:" << missing(want, got, x));
+    REQUIRE(want.size() >= 21 * 2);  // each straddling pair, both ways
+    CHECK(got == want);
+  }
+}
