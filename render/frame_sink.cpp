@@ -132,7 +132,7 @@ void FrameSink::run() {
   std::unique_ptr<FrameRenderer> renderer;
   auto make_renderer = [&] {
     renderer = std::make_unique<FrameRenderer>(request_.width, request_.height);
-    renderer->set_png_level(1);  // a run's frames: the fast encoder (png_encode.h)
+    renderer->set_png_level(1);  // a run's frames (with Z_RLE every zlib level encodes alike: png_encode.h)
   };
   // The first frame's fixed cost (the context's framebuffers, VTK's shaders, the first touch of
   // their memory: about 0.25 s at 1280x720) paid now, while the solver sets up and leaves a

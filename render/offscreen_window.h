@@ -23,8 +23,8 @@ class OffscreenWindow {
 
   void set_size(int width, int height);
   int width() const { return width_; }
-  // The PNG encoder's level for render_to_png (png_encode.h): 1 the fast one, for the frames of
-  // a run; 2 (zlib's) by default, for figures.
+  // zlib's level for render_to_png's PNG encoder (png_encode.h): 1 for the frames of a run, 2
+  // by default, for figures (with its Z_RLE strategy the levels 1–9 give the same bytes and time).
   void set_png_level(int level) { png_level_ = level; }
   int height() const { return height_; }
 

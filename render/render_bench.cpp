@@ -1,6 +1,6 @@
 // csph_render_bench: milliseconds per frame and peak memory of FrameRenderer at 1280×720 for
 // 10,000 particles (two axisymmetric rods, mirrored: 20,000 discs), PNG writing included, with
-// the fast PNG encoder a run's frames use (png_encode.h, level 1).
+// the PNG encoder as a run's frames use it (png_encode.h, level 1).
 //
 //   csph_render_bench [FRAMES=200] [OUT_DIR=a fresh temporary directory]
 #include <sys/resource.h>

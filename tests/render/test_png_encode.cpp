@@ -1,4 +1,4 @@
-// The PNG encoder (render/png_encode.h): both of its deflate paths, every channel layout, decoded
+// The PNG encoder (render/png_encode.h, libpng): levels 1 and 2 (a run's frames, figures), every channel layout, decoded
 // by libpng (through vtkPNGReader) to exactly the pixels encoded. libpng checks the zlib stream's
 // Adler-32 and every chunk's CRC, so a wrong checksum fails the read.
 #include <catch2/catch.hpp>
@@ -45,7 +45,7 @@ Image encode_and_read(const std::vector<unsigned char>& px, int w, int h, int in
 
 }  // namespace
 
-TEST_CASE("PNG encoder: both deflate paths give back exactly the pixels, in every layout", "[render][png]") {
+TEST_CASE("PNG encoder: levels 1 and 2 give back exactly the pixels, in every layout", "[render][png]") {
   const fs::path dir = temp_dir("png_encode");
   struct Layout {
     int in, out;
@@ -71,8 +71,7 @@ TEST_CASE("PNG encoder: both deflate paths give back exactly the pixels, in ever
 }
 
 TEST_CASE("PNG encoder: a frame larger than one IDAT chunk, of one colour and of noise", "[render][png]") {
-  // 2000 × 1000 RGB of noise is 6 MB of deflate output: many IDAT chunks, and for the fast path
-  // chunks cut between the bits of one code.
+  // 2000 × 1000 RGB of noise is 6 MB of deflate output: many IDAT chunks.
   const fs::path dir = temp_dir("png_encode_big");
   const int w = 2000, h = 1000;
   for (int level : {1, 2}) {
