@@ -161,9 +161,12 @@ void write_check_table(std::ostringstream& md, const Matrix& m, const std::vecto
                        const std::vector<Row>& rows, const std::map<std::string, Convergence>& conv,
                        bool convergence) {
   md << "\n## Every check\n\n"
+     << "Relative error = (value − reference)/|reference|: for a negative reference (a compressive stress) "
+        "+ is a smaller magnitude.\n\n"
      << (convergence ? "Each error is the finest run's (the case's h); beside it the fine-grid convergence index "
-                       "and observed order over h, √2 h and 2h (Celik et al. 2008; `csph study`'s convergence.csv), "
-                       "or \"not converged\" where the order cannot be measured.\n\n"
+                       "and observed order p over h, √2 h and 2h (Celik et al. 2008; `csph study`'s convergence.csv), "
+                       "or \"not converged\" with the order measured where it lies outside [0.5, 8] (or cannot be "
+                       "measured: the values oscillate, or do not change).\n\n"
                      : "")
      << "| case | check | reference |";
   for (const auto& p : columns) md << " " << column_title(p) << " |";
@@ -201,6 +204,8 @@ void write_check_table(std::ostringstream& md, const Matrix& m, const std::vecto
                   char q[96];
                   if (std::isfinite(g->second.gci))
                     std::snprintf(q, sizeof q, " (GCI %.1f %%, p %.2g)", 100.0 * g->second.gci, g->second.order);
+                  else if (g->second.verdict.rfind("not converged", 0) == 0 && std::isfinite(g->second.order))
+                    std::snprintf(q, sizeof q, " (not converged: p %.2g)", g->second.order);
                   else std::snprintf(q, sizeof q, " (%s)", g->second.verdict.rfind("not converged", 0) == 0
                                                                 ? "not converged" : g->second.verdict.c_str());
                   s += q;
