@@ -1,6 +1,6 @@
 // Exponentially scaled modified Bessel functions Ĩn(x) = e^{-x} In(x), n = 0, 1, 2, x ≥ 0.
 //
-// The ring kernel (method.md §1) needs Ĩ0 and the ratios I1/I0, I2/I0 at x = 2 r_i r_j / h²
+// The ring kernel (docs/method.md, "Ring kernel") needs Ĩ0 and I1/I0, I2/I0 at x = 2 r_i r_j / h²
 // for every pair of every step, so they are evaluated from tables built once at start-up, inline
 // in the pair loops: x ∈ [0, kNearMax] on a uniform grid in x, x > kNearMax on a uniform grid in
 // t = kNearMax/x ∈ (0, 1] (Ĩ0·sqrt(2πx), I1/I0 and I2/I0 are smooth in t and tend to 1 at

@@ -4,8 +4,8 @@
 // Gaussian W(x) = exp(−|x|²/h²)/(π^{3/2} h³) over ring j seen from a point of ring i:
 //   W_c(i,j) = exp(−((r_i − r_j)² + z_ij²)/h²) · Ĩ0(2 r_i r_j/h²) / (π^{3/2} h³),
 // and every derivative term carries the azimuthal averages ⟨cos φ⟩ = I1/I0 and
-// ⟨cos²φ⟩ = (I0 + I2)/(2 I0) (method.md §1). The Gaussian has no compact support: it is cut
-// at `cutoff·h` (paper: 2h; e^{−4} ≈ 1.8 % of the peak left out).
+// ⟨cos²φ⟩ = (I0 + I2)/(2 I0) (docs/method.md, "Ring kernel"). The Gaussian has no compact
+// support: it is cut at `cutoff·h` (paper: 2h; e^{−4} ≈ 1.8 % of the peak left out).
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// Mie–Grüneisen equation of state with a linear Us–up Hugoniot reference (method.md §2).
+// Mie–Grüneisen equation of state with a linear Us–up Hugoniot reference (docs/method.md,
+// "Equation of state").
 //
 //   μ = ρ/ρ0 − 1
 //   μ ≥ 0: P = ρ0 C0² μ (1 + (1 − Γ0/2) μ) / (1 − (S − 1) μ)² + Γ0 ρ0 e

@@ -1,5 +1,6 @@
 // Deviatoric stress update: Hooke's law with the Jaumann rate, and the von Mises radial return
-// with power-law hardening σ_y = Y0 + A·ε̄pⁿ (method.md §2; paper §2.2) or the Johnson–Cook law
+// with power-law hardening σ_y = Y0 + A·ε̄pⁿ (docs/method.md, "Deviatoric stress"; paper §2.2) or
+// the Johnson–Cook law (docs/method.md, "Johnson–Cook")
 // σ_y = (A + B ε̄pⁿ)(1 + C ln ε̇*)(1 − T*ᵐ) (Johnson & Cook 1983, 7th Int. Symp. Ballistics,
 // The Hague, pp. 541–547). One radial return serves both: it takes any hardening curve
 // σ_y(ε̄p) with its slope; Johnson–Cook's rate and temperature factors are held at their

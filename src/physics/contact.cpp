@@ -1,4 +1,4 @@
-// CSPH penalty contact (see contact.h; method.md §4; docs/stability.md).
+// CSPH penalty contact (see contact.h; docs/method.md, the "Contact: …" sections; docs/stability.md).
 #include "physics/contact.h"
 
 #include <algorithm>
@@ -530,11 +530,11 @@ void Contact::potential_forces(const ParticleSet& ps) {
   const bool p_wave = opt_.stiffness_coefficient == "p_wave";
   const bool youngs = opt_.stiffness_coefficient == "youngs";
   // The colour's kernel and volumes: plane strain the 2D cubic spline over areas m/ρ per unit
-  // depth; axisymmetric the shifted ring kernel (kernel/gaussian_ring.h: ColourRing, cut at 2h,
-  // it and its gradient zero there) over the rings' volumes m/ρ, so that a ring's share of a
-  // force follows its volume (with meridian areas m/(2πρr) and images, the light rings next to
-  // the axis took the same force as the outer ones and were crushed onto it: a blunt projectile
-  // at 250 m/s, h = 0.6 mm, threw a plate particle up at 1,450 m/s).
+  // depth; axisymmetric the shifted ring kernel (kernel/gaussian_ring.h: ColourRing, cut at
+  // kColourCut·h = 3h, it and its gradient zero there) over the rings' volumes m/ρ, so that a
+  // ring's share of a force follows its volume (with meridian areas m/(2πρr) and images, the light
+  // rings next to the axis took the same force as the outer ones and were crushed onto it: a blunt
+  // projectile at 250 m/s, h = 0.6 mm, threw a plate particle up at 1,450 m/s).
   // Kern: W_ij and −∇_i W_ij, −∇_j W_ij.
   const ColourRing ring{h_, kColourCut};
   const double cut = axi ? kColourCut : 2.0;

@@ -1,6 +1,8 @@
 // CSPH contact: Seo, Min & Lee (2008) penalty contact between deformable SPH bodies
-// (paper §2.3–2.4, Eqs. 16–25; rebuilt in method.md §4), and the signed-gap formulation that
-// holds at penetration speeds (docs/stability.md, "contact at penetration speeds").
+// (paper §2.3–2.4, Eqs. 16–25; rebuilt in docs/method.md, "Contact: boundary particles and
+// normals" and "Contact: the paper's penalty (CSPH)"), and the signed-gap formulation that
+// holds at penetration speeds (docs/stability.md, "contact at penetration speeds"; docs/method.md,
+// "Contact: signed gap"; the colour potential: "Contact: colour potential").
 //
 // Bodies see each other only through this force: the kernel sums of the continuum run within a
 // body. Each evaluation:

@@ -1,6 +1,6 @@
-// The continuum equations' rates (see continuum.h; method.md §1, §3): the fused scalar pair
-// loop (plane strain, and the ring kernel's reference), and the inputs and dispatch of the
-// vectorised axisymmetric loops (pair_kernels.h).
+// The continuum equations' rates (see continuum.h; docs/method.md, "Ring kernel" to "Artificial
+// stress"): the fused scalar pair loop (plane strain, and the ring kernel's reference), and the
+// inputs and dispatch of the vectorised axisymmetric loops (pair_kernels.h).
 #include "physics/continuum.h"
 
 #include <omp.h>

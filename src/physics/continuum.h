@@ -1,14 +1,15 @@
 // The SPH continuum equations: continuity, momentum, energy and the velocity gradient, in one
 // fused pair loop, with the Monaghan–Gingold artificial viscosity.
 //
-// Axisymmetric: the Petschek–Libersky ring-kernel form (paper Eqs. 3–6, rebuilt in method.md
-// §1), including each ring's self term (the other points of its own ring). Plane strain: the
-// same loop with the cubic B-spline and every hoop average set to 1 (I1/I0 = I2/I0 = 1), which
-// turns each ring term into its Cartesian counterpart and drops the hoop terms.
+// Axisymmetric: the Petschek–Libersky ring-kernel form (paper Eqs. 3–6, rebuilt in docs/method.md,
+// "Ring kernel" to "Velocity gradient and its correction"), including each ring's self term (the
+// other points of its own ring). Plane strain: the same loop with the cubic B-spline and every hoop
+// average set to 1 (I1/I0 = I2/I0 = 1), which turns each ring term into its Cartesian counterpart
+// and drops the hoop terms.
 //
 // With a compact kernel (kernel.type "cubic_spline" | "wendland_c2") the axisymmetric case
 // uses instead the area-weighted formulation of continuum_area.cpp (2D kernel in (r, z),
-// explicit hoop terms; method.md §1, last paragraph): see that file's header.
+// explicit hoop terms; docs/method.md, "Area-weighted formulation"): see that file's header.
 //
 // Stress is compression-positive inside these sums (σ = P I − S, the paper's convention).
 // Inputs per particle: x, v, m, ρ, P, c, S; outputs: dv/dt, dρ/dt, de/dt, D, Ω_rz, max |μ_ij|.

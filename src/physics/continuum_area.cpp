@@ -1,7 +1,7 @@
 // Area-weighted axisymmetric SPH: a 2D compact kernel in the meridian plane (r, z) with explicit
 // hoop terms (Brookshaw 2003; García-Senz, Relaño, Cabezón & Bravo 2009, MNRAS 392, 346), the
-// cheaper alternative to the ring kernel (method.md §1, last paragraph). Selected by an
-// axisymmetric scene with kernel.type "cubic_spline" or "wendland_c2".
+// cheaper alternative to the ring kernel (docs/method.md, "Area-weighted formulation"). Selected by
+// an axisymmetric scene with kernel.type "cubic_spline" or "wendland_c2".
 //
 // Each particle is still a ring of mass m = 2π r ρ A (A its meridian area), so Σ m v is the 3D
 // body's momentum. Multiplying the cylindrical equations by r turns the meridian part into a 2D
@@ -24,9 +24,9 @@
 // runaway that ejected a Taylor bar's foot particles along the anvil at 4× the impact speed
 // (tests/unit/area_weighted_test.cpp, "free-surface hoop"). The difference form keeps the
 // sign and the order (half of 1/r at the surface row with the plain sums, as every SPH sum
-// there; the normalized gradient divides the hoop rate by M_rr). Π̂_ij = Π_ij/(π (r̃_i + r̃_j))
-// is the Monaghan–Gingold term (method.md §3) in the units of s/η. The gradient weights A_j
-// (not m_j/η_i) keep the operator
+// there; the normalized gradient divides the hoop rate by M_rr). Π̂_ij = Π_ij/(π (r̃_i + r̃_j)) is
+// the Monaghan–Gingold term (docs/method.md, "Artificial viscosity") in the units of s/η. The
+// gradient weights A_j (not m_j/η_i) keep the operator
 // Near the axis (within 2h) the kernel would be cut by r = 0. Each neighbour j (and i itself)
 // gets an image at (−r_j, z_j) with mass −m_j (the odd extension of η = 2πρr, a linear
 // function through the axis), area A_j, velocity (−v_r, v_z) and σ_rz reversed (U^r and σ_rz

@@ -4,13 +4,14 @@
 //
 // Each particle's neighbour row is summed in blocks of 8 pairs (#pragma omp simd over the lanes,
 // lane accumulators added in a fixed order at the end): gathers of the neighbours' records, the
-// kernel inline and branch-free, every conditional a select, a pair beyond the kernel's reach
-// (the list carries a Verlet skin) or past the row's end weighted 0. A row is read in place
-// (pair_at<true>) unless it must be sorted: the ring kernel's rows that straddle the split
-// between the near Bessel table and the far series, and the area-weighted axis images, are
-// first compacted (scalar, branch-free) into the scratch, padded to whole blocks. The
-// per-particle epilogue (gradient correction, outputs) is scalar. The physics is that of continuum.cpp's rates_loop
-// (method.md §1, §3) and continuum_area.cpp (see there), term for term.
+// kernel inline and branch-free, every conditional a select, a pair beyond the kernel's reach (the
+// list carries a Verlet skin) or past the row's end weighted 0. A row is read in place
+// (pair_at<true>) unless it must be sorted: the ring kernel's rows that straddle the split between
+// the near Bessel table and the far series, and the area-weighted axis images, are first compacted
+// (scalar, branch-free) into the scratch, padded to whole blocks. The per-particle epilogue
+// (gradient correction, outputs) is scalar. The physics is that of continuum.cpp's rates_loop
+// (docs/method.md, "Continuity" to "Artificial stress") and continuum_area.cpp (see there;
+// docs/method.md, "Area-weighted formulation"), term for term.
 #ifndef CSPH_ISA_NS
 #error "define CSPH_ISA_NS before including pair_kernels_impl.h"
 #endif

@@ -1,4 +1,5 @@
-// CSPH contact (paper §2.3–2.4, method.md §4): boundary particles and normals, no ghost stress,
+// CSPH contact (paper §2.3–2.4; docs/method.md, "Contact: boundary particles and normals" and
+// "Contact: the paper's penalty (CSPH)"): boundary particles and normals, no ghost stress,
 // no force without penetration, momentum conserved in a glancing impact.
 #include <catch2/catch.hpp>
 #include <cmath>

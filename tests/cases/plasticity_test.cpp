@@ -1,4 +1,5 @@
-// Elasto-plastic strength and P_min fracture in whole scenes (issue 5; method.md §2).
+// Elasto-plastic strength and P_min fracture in whole scenes (issue 5; docs/method.md, "Deviatoric
+// stress" and "Fracture and failed particles").
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>

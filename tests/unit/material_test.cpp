@@ -11,8 +11,8 @@ using namespace csph;
 
 TEST_CASE("Mie–Grüneisen returns the Hugoniot pressure on its Hugoniot", "[unit][material]") {
   // validation.md: on the Hugoniot P = ρ0·Us·up, ρ = ρ0·Us/(Us − up), e = up²/2, Us = C0 + S·up;
-  // the EOS of method.md §2 evaluated there returns P to round-off. Steel at up = 100 m/s:
-  // Us = 3790 m/s, P = 2.975 GPa; iron: 3766 m/s, 2.956 GPa.
+  // the EOS of docs/method.md, "Equation of state", evaluated there returns P to round-off. Steel
+  // at up = 100 m/s: Us = 3790 m/s, P = 2.975 GPa; iron: 3766 m/s, 2.956 GPa.
   struct Case { double rho0, c0, s, g0; };
   for (const Case m : {Case{7850, 3600, 1.9, 1.7}, Case{7850, 3574, 1.92, 1.69}}) {
     const MieGruneisen eos{m.rho0, m.c0, m.s, m.g0};
@@ -155,7 +155,8 @@ TEST_CASE("Johnson-Cook yield stress against hand-computed values", "[unit][mate
 
 TEST_CASE("Johnson-Cook radial return lands on the rate- and temperature-scaled surface", "[unit][material][johnson_cook]") {
   // A trial stress far above yield is returned so that σ_eq = σ_y(ε̄p + Δε) with
-  // 3GΔε = σ_eq* − σ_y (the consistency condition of the radial return, method.md §2).
+  // 3GΔε = σ_eq* − σ_y (the consistency condition of the radial return, docs/method.md,
+  // "Deviatoric stress").
   const JohnsonCook jc{90e6, 292e6, 0.31, 0.025, 1.09, 1.0, 294.0, 1356.0};
   const double G = 46e9;
   for (double T : {294.0, 800.0}) {

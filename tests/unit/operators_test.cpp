@@ -1,5 +1,6 @@
 // SPH operators on regular lattices: velocity gradients of linear fields, the hoop terms, the
-// energy equation's sign and the summation density (method.md §1 checks).
+// energy equation's sign and the summation density (docs/method.md: the checks of "Ring kernel",
+// "Energy" and "Velocity gradient and its correction").
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -54,10 +55,10 @@ ExpansionErrors radial_expansion(double cutoff, bool correct) {
 }  // namespace
 
 TEST_CASE("velocity gradient of U^r = λr, the paper's sums, converged kernel", "[unit][operators]") {
-  // Cut-off 4h: the Gaussian's tail beyond is e^{-16}, so these are the converged ring sums.
-  // Beyond the fifth row the lattice sums are exact to 1e-4 (measured 2e-5). The first five
-  // rows carry the ring lattice's own error (measured 2.5 % on L_rr at r = 1.5 d0, the same
-  // origin as the +3 % summation density of the first row that method.md reports).
+  // Cut-off 4h: the Gaussian's tail beyond is e^{-16}, so these are the converged ring sums. Beyond
+  // the fifth row the lattice sums are exact to 1e-4 (measured 2e-5). The first five rows carry the
+  // ring lattice's own error (measured 2.5 % on L_rr at r = 1.5 d0, the same origin as the +3 %
+  // summation density of the first row that docs/method.md, "Ring kernel", reports).
   const ExpansionErrors e = radial_expansion(4.0, false);
   REPORT(e);
   CHECK(e.far_rr < 1e-4);
@@ -69,8 +70,9 @@ TEST_CASE("velocity gradient of U^r = λr, the paper's sums, converged kernel", 
 
 TEST_CASE("velocity gradient of U^r = λr on every row to 1e-3 (method.md), paper's sums",
           "[long][known_gap][operators][!mayfail]") {
-  // Known gap: method.md expects 4 digits on every row, axis included; the plain ring sums give
-  // 2.5 % at r = 1.5 d0 (NPH 1.65). kernel.gradient_correction = "normalized" closes it (below).
+  // Known gap: the rebuilt equations expected 4 digits on every row, axis included (docs/method.md,
+  // "Velocity gradient and its correction"); the plain ring sums give 2.5 % at r = 1.5 d0
+  // (NPH 1.65). kernel.gradient_correction = "normalized" closes it (below).
   const ExpansionErrors e = radial_expansion(4.0, false);
   REPORT(e);
   CHECK(e.near_rr < 1e-3);
@@ -120,7 +122,7 @@ TEST_CASE("velocity gradient of a uniform axial translation and of U^z = λz", "
     INFO(to_string(g) << ": L_zz for U^z = λz, worst relative error near the axis " << near << ", beyond " << far);
     if (g == Geometry::axisymmetric) {
       CHECK(far < 1e-4);    // converged ring sums on a lattice (measured 3e-5)
-      CHECK(near < 0.035);  // first row: the ring lattice's +3 % moment, as its density (method.md §1)
+      CHECK(near < 0.035);  // first row: the ring lattice's +3 % moment, as its density (docs/method.md, "Ring kernel")
     } else {
       CHECK(far < 1e-2);    // cubic spline at NPH 1.65: the lattice's second-moment sum (measured)
     }
@@ -128,7 +130,8 @@ TEST_CASE("velocity gradient of a uniform axial translation and of U^z = λz", "
 }
 
 TEST_CASE("hoop strain rate of a uniform radial velocity U^r = const", "[unit][operators]") {
-  // method.md §1: L_θθ ≈ U^r/r_i and L_rr ≈ 0 from about ten rows off the axis.
+  // docs/method.md, "Velocity gradient and its correction": L_θθ ≈ U^r/r_i and L_rr ≈ 0 from
+  // about ten rows off the axis.
   Block b = make_block(Geometry::axisymmetric, 4.0, 60, 30);
   const test::HoopRateErrors e = test::uniform_radial_velocity(b, 3.0);
   INFO("worst relative error of L_tt " << e.tt << ", |L_rr| relative to U/r " << e.rr);
@@ -137,8 +140,9 @@ TEST_CASE("hoop strain rate of a uniform radial velocity U^r = const", "[unit][o
 }
 
 TEST_CASE("energy equation: uniform radial expansion under pressure heats by −2λP/ρ", "[unit][operators]") {
-  // method.md §1 sign test: div U = 2λ, so de/dt = −P div U / ρ = −2λP/ρ away from the axis.
-  // The derivation rule puts the hoop term with a plus inside the braces; a minus would give −λP/ρ·(1 ± …).
+  // docs/method.md, "Energy", sign test: div U = 2λ, so de/dt = −P div U / ρ = −2λP/ρ away from the
+  // axis. The derivation rule puts the hoop term with a plus inside the braces; a minus would give
+  // −λP/ρ·(1 ± …).
   Block b = make_block(Geometry::axisymmetric, 4.0);
   const double worst = test::expansion_heating_error(b, 50.0, 1e8, false);
   INFO("worst relative error of de/dt: " << worst);
@@ -146,8 +150,8 @@ TEST_CASE("energy equation: uniform radial expansion under pressure heats by −
 }
 
 TEST_CASE("summation density of a uniform lattice", "[unit][operators]") {
-  // method.md §1: exact to 4 digits except the first row off the axis (≈ +3 %); converged
-  // sums (4h cut-off). Rows 2–3 carry +1.4 % and +0.3 % (measured).
+  // docs/method.md, "Ring kernel": exact to 4 digits except the first row off the axis (≈ +3 %);
+  // converged sums (4h cut-off). Rows 2–3 carry +1.4 % and +0.3 % (measured).
   Block b = make_block(Geometry::axisymmetric, 4.0);
   std::vector<double> rho;
   summation_density(b.ps, b.nl, b.prm, rho);

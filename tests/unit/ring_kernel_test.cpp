@@ -23,7 +23,7 @@ double ring_quadrature(double ri, double rj, double dz, double h, int moment) {
 }  // namespace
 
 TEST_CASE("ring kernel equals the azimuthal average of the 3D Gaussian", "[unit][kernel]") {
-  // method.md §1: W_c = exp(−((r_i−r_j)² + z²)/h²) Ĩ0(2 r_i r_j/h²)/(π^{3/2} h³),
+  // docs/method.md, "Ring kernel": W_c = exp(−((r_i−r_j)² + z²)/h²) Ĩ0(2 r_i r_j/h²)/(π^{3/2} h³),
   // ⟨cos φ⟩ = I1/I0, ⟨cos 2φ⟩ = I2/I0. Quadrature is exact to ~1e-15; tolerance 1e-9 (table).
   const double h = 1e-4;
   const GaussianRing k{h, 3.0};
