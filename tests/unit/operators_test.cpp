@@ -68,7 +68,7 @@ TEST_CASE("velocity gradient of U^r = λr, the paper's sums, converged kernel", 
   CHECK(e.zz < 1e-9);
 }
 
-TEST_CASE("velocity gradient of U^r = λr on every row to 1e-3 (method.md), paper's sums",
+TEST_CASE("velocity gradient of U^r = λr on every row to 1e-3, paper's sums",
           "[long][known_gap][operators][!mayfail]") {
   // Known gap: the rebuilt equations expected 4 digits on every row, axis included (docs/method.md,
   // "Velocity gradient and its correction"); the plain ring sums give 2.5 % at r = 1.5 d0
