@@ -51,7 +51,7 @@ MINUTES[rod_balsara]=1
 # Hertz: the three contact formulations over resolution (docs/accuracy.md, Hertz section), the
 # scene's numerics (area-weighted Wendland C2, normalized gradient).
 DOC[hertz_contact]=docs/accuracy.md
-ARGS[hertz_contact]="configs/hertz_steel.json --set threads=1 --vary resolution.h=4e-4,2.8e-4,2e-4 --vary 'contact.formulation=\"paper\",\"signed_gap\",\"colour_potential\"'"
+ARGS[hertz_contact]="configs/hertz_steel.json --set threads=1 --set time.end_s=3.5e-5 --vary resolution.h=4e-4,2.8e-4,2e-4 --vary 'contact.formulation=\"paper\",\"signed_gap\",\"colour_potential\"'"
 MINUTES[hertz_contact]=10
 ALL=(rod_ring rod_compact rod_fine rod_balsara taylor_copper_kernels taylor_4340_kernels taylor_copper_balsara
      taylor_4340_balsara hertz_contact flyer_axis)
