@@ -32,7 +32,7 @@ endif()
 
 # --- the solver: no VTK, no CLI ------------------------------------------------------------
 file(GLOB_RECURSE CSPH_SOLVER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER CSPH_SOLVER_SOURCES EXCLUDE REGEX "src/app/")
+list(FILTER CSPH_SOLVER_SOURCES EXCLUDE REGEX "src/(app|perf)/")
 add_library(csph_solver STATIC ${CSPH_SOLVER_SOURCES})
 # The pair loops once per instruction set, chosen at run time (src/physics/pair_kernels.h): the
 # baseline x86-64 build runs on any x86-64, the others only where the CPU has them. No math
@@ -56,14 +56,18 @@ endif()
 target_include_directories(csph_solver PUBLIC src)
 target_link_libraries(csph_solver PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 
+# --- bench-only code (csph bench --roofline), outside the solver ---------------------------
+add_library(csph_perf STATIC src/perf/roofline.cpp)
+target_link_libraries(csph_perf PUBLIC csph_solver)
+
 # --- the renderer (VTK 9.1 off-screen through OSMesa) -----------------------------------
 if(CSPH_RENDER)
   add_subdirectory(render)
 endif()
 
 # --- the executable ---------------------------------------------------------------------
-add_executable(csph src/app/main.cpp src/app/bench.cpp src/app/bench_roofline.cpp src/app/study.cpp src/app/validate.cpp)
-target_link_libraries(csph PRIVATE csph_solver CLI11::CLI11)
+add_executable(csph src/app/main.cpp src/app/run_command.cpp src/app/bench.cpp src/app/bench_roofline.cpp src/app/study.cpp src/app/validate.cpp)
+target_link_libraries(csph PRIVATE csph_solver csph_perf CLI11::CLI11)
 if(CSPH_RENDER)
   target_link_libraries(csph PRIVATE csph_render)
   target_compile_definitions(csph PRIVATE CSPH_HAVE_RENDER=1)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "render/field_view.h"
-#include "run/ballistic.h"
+#include "run/for_render.h"
 #include "render/vtp_reader.h"
 
 namespace csph::render {

@@ -8,7 +8,7 @@ find_package(GSL REQUIRED)
 
 file(GLOB CSPH_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(csph_unit_tests main.cpp ${CSPH_UNIT_TESTS})
-target_link_libraries(csph_unit_tests PRIVATE csph_solver Catch2::Catch2 GSL::gsl)
+target_link_libraries(csph_unit_tests PRIVATE csph_solver csph_perf Catch2::Catch2 GSL::gsl)
 target_include_directories(csph_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(csph_unit_tests PRIVATE CSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # bench_test: configs/
 
@@ -29,6 +29,10 @@ add_test(NAME cases COMMAND csph_case_tests "~[long]")
 set_tests_properties(cases PROPERTIES LABELS "case")
 add_test(NAME cases_long COMMAND csph_case_tests "[long]")
 set_tests_properties(cases_long PROPERTIES LABELS "long" DISABLED $<NOT:$<BOOL:${CSPH_LONG_TESTS}>>)
+
+# The layers point one way: no include from a lower layer to a higher one (tests/layers.cmake).
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+set_tests_properties(layers PROPERTIES LABELS "unit")
 
 # The default suite holds no [!mayfail] test (known gaps are [long]; docs/known_gaps.md).
 add_test(NAME no_mayfail COMMAND ${CMAKE_COMMAND} "-DBINARIES=$<TARGET_FILE:csph_unit_tests>;$<TARGET_FILE:csph_case_tests>"

@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "app/commands.h"
 #include "io/files.h"
 #include "physics/contact.h"
 #include "scene/scene.h"
@@ -146,3 +148,72 @@ int bench_modules_main(const std::string& scene_path, const std::vector<std::str
   for (const auto& s : skipped) std::printf("%-22s (not in this scene)\n", s.c_str());
   return 0;
 }
+
+namespace csph::app {
+
+namespace {
+
+struct BenchArgs {
+  long steps = 200;
+  std::vector<int> threads{1, 2};
+  std::string scene = "configs/rod_impact.json";
+  bool scene_given = false;
+  std::vector<std::string> sets;
+  bool modules = false, roofline = false, scaling = false;
+  int repeats = 2;
+  double min_particles = 1e3, max_particles = 1e6, seconds = 3.0;
+  std::string csv = "scaling.csv";
+};
+
+int bench_command(const BenchArgs& a) {
+  if (a.modules)
+    return bench_modules_main(a.scene, a.sets, a.steps, a.threads.front(), std::max(1, a.repeats));
+  if (a.roofline) {
+    if (a.scene_given) return bench_roofline_main({a.scene}, {a.sets}, a.steps, a.threads);
+    // Both scenes; the ball placed on the plate so that contact and yielding are timed.
+    std::vector<std::string> ball_sets{"bodies.0.shape.center=[0,5.0e-3]"};
+    ball_sets.insert(ball_sets.end(), a.sets.begin(), a.sets.end());
+    return bench_roofline_main({"configs/rod_impact.json", "configs/ball_plate.json"}, {a.sets, ball_sets},
+                               a.steps, a.threads);
+  }
+  if (a.scaling)
+    return bench_scaling_main(a.scene, a.sets, a.steps, a.threads.front(), a.min_particles,
+                              a.max_particles, a.seconds, a.csv);
+  return bench_main(a.scene, a.sets, a.steps, a.threads);
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, Action& action) {
+  auto st = std::make_shared<BenchArgs>();
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Measure particle-steps per second and peak memory of a scene (no output files but --csv)");
+  bench->add_option("scene", st->scene, "Scene file (default configs/rod_impact.json)");
+  bench->add_option("--steps", st->steps, "Steps to time (after 10 warm-up steps)");
+  bench->add_option("--threads", st->threads, "Thread counts to measure (default 1 2)");
+  bench->add_option("--set", st->sets, "Override a scene value, as for run");
+  bench->add_flag("--modules", st->modules,
+                  "Per-step cost of each optional module (plasticity, fracture, contact, artificial viscosity):\n"
+                  "the scene as given against the scene with that module off (first --threads value)");
+  bench->add_option("--repeats", st->repeats, "With --modules: runs of each variant, the fastest is kept (default 2)");
+  auto* roofline = bench->add_flag(
+      "--roofline", st->roofline,
+      "Also pairs/s, flops/pair (src/app/bench_flops.h), GFLOP/s against the peak measured in the run (scalar and\n"
+      "widest vector FMA loops), bytes/particle and the phase split, per --threads value. Without SCENE: the rod\n"
+      "and the ball-plate with the ball on the plate (docs/performance.md)");
+  auto* scaling = bench->add_flag(
+      "--scaling", st->scaling,
+      "Time a step and memory against the particle count: SCENE refined through resolution.h from --min-particles\n"
+      "to --max-particles in half decades, first --threads value, --steps at most a size; fitted exponents, --csv");
+  scaling->excludes(roofline);
+  bench->add_option("--min-particles", st->min_particles, "With --scaling: the smallest size (default 1e3)");
+  bench->add_option("--max-particles", st->max_particles, "With --scaling: the largest size (default 1e6)");
+  bench->add_option("--seconds", st->seconds, "With --scaling: seconds of timed steps a size (default 3, at least 3 steps)");
+  bench->add_option("--csv", st->csv, "With --scaling: the table as CSV (default scaling.csv; \"\" for none)");
+  bench->callback([st, bench, &action] {
+    st->scene_given = bench->count("scene") > 0;
+    action = [st] { return bench_command(*st); };
+  });
+}
+
+}  // namespace csph::app

@@ -32,18 +32,20 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "app/commands.h"
 #include "io/dir_lock.h"
 #include "io/files.h"
 #include "run/checks.h"
 #include "run/convergence.h"
 #include "run/study_health.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "scene/scene.h"
 
 #ifdef CSPH_HAVE_RENDER
@@ -580,3 +582,55 @@ int study_main(const std::string& scene_path, const std::vector<std::string>& va
   if (g_study_signal.load() != 0) return 128 + g_study_signal.load();
   return 0;
 }
+
+namespace csph::app {
+
+void add_study_command(CLI::App& app, Action& action) {
+  struct StudyArgs {
+    std::string scene, out, figure = "png";
+    std::vector<std::string> vary, sets;
+    int jobs = 0;
+    bool quiet = false;
+  };
+  auto st = std::make_shared<StudyArgs>();
+  CLI::App* study = app.add_subcommand(
+      "study", "Run a scene over a grid of values; DIR/study.csv (cost, check errors and health a run) and DIR/study.png");
+  study->add_option("scene", st->scene, "Scene file; its \"checks\" give the accuracy metrics")->required();
+  study->add_option("--vary", st->vary,
+                    "KEY=V1,V2,…: values of one scene key (JSON, as for --set; commas inside [] or \"\"\n"
+                    "stay in a value). Repeatable: the runs are the product of the lists.")
+      ->required();
+  study->add_option("--out,-o", st->out,
+                    "Output directory (new or empty): DIR/run_NNN/, study.csv, study.png (and convergence.csv\n"
+                    "when resolution.h is varied over three or more values)")
+      ->required();
+  study->footer(
+      "study.csv: a row a run: run, the varied values, status, exit_code, particles, steps, wall_s, cpu_s,\n"
+      "particle_steps_per_s, peak_memory_MB, threads, <check>.value and <check>.relative_error a check,\n"
+      "max_abs_relative_error, pareto, message, then the run's health from its summary.json: escaped_max,\n"
+      "debris_max, overlap_max_spacings, energy_error_max, energy_created, warnings and health: \"ok\" or\n"
+      "\"fail: <reasons>\" when a completed run had escaped particles, an overlap past 1 particle spacing,\n"
+      "an energy error past 1 % or created energy past 1 % of the initial (empty for a run not completed).\n"
+      "csph plot --study DIR --fit refuses failing runs unless --keep-unhealthy.\n"
+      "convergence.csv (--vary resolution.h with three or more values; runs grouped by the other axes'\n"
+      "values): for each check's value, from the three finest completed runs of a group, the observed order\n"
+      "p, the Richardson-extrapolated value and the fine-grid GCI (Celik et al., J. Fluids Eng. 130 (2008)\n"
+      "078001), or \"not converged\" (oscillatory, no difference, p outside [0.5, 8]); printed at the end.");
+  study->add_option("--set", st->sets, "Override a scene value for every run, as for run");
+  study->add_option("--jobs,-j", st->jobs,
+                    "Runs at once, the cores shared among them (default: as many as cores, one thread\n"
+                    "each; measured 8x faster than one two-thread run at a time on the shared 2-core\n"
+                    "machine, docs/accuracy.md)");
+  study->add_flag("--quiet,-q", st->quiet, "No progress line or report");
+  study->add_option("--figure", st->figure,
+                    "Format of the error-against-cost figure DIR/study.<FORMAT>: png, or pdf/svg as vector\n"
+                    "graphics (text stays text)")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}))
+      ->capture_default_str()
+      ->type_name("FORMAT");
+  study->callback([st, &action] {
+    action = [st] { return study_main(st->scene, st->vary, st->sets, st->out, st->jobs, st->quiet, st->figure); };
+  });
+}
+
+}  // namespace csph::app

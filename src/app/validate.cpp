@@ -22,23 +22,21 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/commands.h"
 #include "io/files.h"
 #include "io/run_files.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "scene/scene.h"
 
 #ifdef CSPH_HAVE_RENDER
 #include "render/tools.h"
 #endif
-
-int study_main(const std::string& scene_path, const std::vector<std::string>& varies,
-               const std::vector<std::string>& sets, const std::string& out_dir, int jobs, bool quiet,
-               const std::string& figure_format);
 
 namespace {
 
@@ -427,3 +425,45 @@ int validate_main(const std::string& matrix_path, bool quick, const std::string&
   }
   return incomplete > 0 ? 3 : unhealthy > 0 ? 1 : 0;
 }
+
+namespace csph::app {
+
+void add_validate_command(CLI::App& app, Action& action) {
+  struct ValidateArgs {
+    std::string matrix = "configs/validation/matrix.json", out;
+    std::vector<std::string> cases;
+    bool quick = false, quiet = false, reuse = false, convergence = false;
+    int jobs = 0;
+  };
+  auto st = std::make_shared<ValidateArgs>();
+  CLI::App* validate = app.add_subcommand(
+      "validate", "The validation matrix: each case under each preset; DIR/validation.md, .csv and .png");
+  validate->add_option("--out,-o", st->out, "Output directory (new or empty): DIR/<case>/ (a study each), "
+                                                 "validation.csv, validation.md, validation.png")
+      ->required();
+  validate->add_flag("--quick", st->quick,
+                     "The matrix's quick size (coarse, seconds a run: the default test suite's); else its full size");
+  validate->add_option("--matrix", st->matrix, "The matrix file (cases, their scenes and sizes)")
+      ->capture_default_str();
+  validate->add_option("--cases", st->cases, "Only these cases (names in the matrix file)")->delimiter(',');
+  validate->add_option("--jobs,-j", st->jobs, "Runs at once, as for study (default: one single-thread run a core)");
+  validate->add_flag("--quiet,-q", st->quiet, "No report");
+  validate->add_flag("--convergence", st->convergence,
+                     "Each preset also at 2h and sqrt(2) h: beside each error its grid convergence index and observed\n"
+                     "order, or \"not converged\" (three times the runs)");
+  validate->add_flag("--reuse", st->reuse, "Gather the studies DIR/<case>/ already holds; run only the missing cases");
+  validate->footer(
+      "Each case is a csph study over the presets of the matrix file (DIR/<case>/study.csv, health and all).\n"
+      "validation.md ranks the presets by their worst |relative error| over every referenced check (a run\n"
+      "not completed or unhealthy counts as unbounded) with their cost against the paper preset's, and\n"
+      "names the recommended default: the smallest worst error at no more than 2x the paper's cost.\n"
+      "Exit 0 when every run completed healthy, 1 when all completed but some are unhealthy, 3 when a run\n"
+      "did not complete (docs/accuracy.md, the validation matrix).");
+  validate->callback([st, &action] {
+    action = [st] {
+      return validate_main(st->matrix, st->quick, st->out, st->cases, st->jobs, st->quiet, st->reuse, st->convergence);
+    };
+  });
+}
+
+}  // namespace csph::app

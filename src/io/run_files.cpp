@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/files.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 
 namespace csph {
 

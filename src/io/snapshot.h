@@ -10,13 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.h"
+
 namespace csph {
-
-enum class Geometry { axisymmetric, plane_strain };
-
-inline const char* to_string(Geometry g) {
-  return g == Geometry::axisymmetric ? "axisymmetric" : "plane_strain";
-}
 
 // One named per-particle field, stored as `components` doubles per particle, interleaved.
 struct SnapshotField {

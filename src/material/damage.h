@@ -1,9 +1,11 @@
 // Johnson–Cook ductile damage (Johnson & Cook 1985, Eng. Fract. Mech. 21, 31–48):
 //   D = Σ Δε̄p / ε_f,   ε_f = (D1 + D2 exp(D3 σ*)) (1 + D4 ln ε̇*) (1 + D5 T*),
 // with σ* = σ_m/σ_eq the stress triaxiality (mean stress, tension-positive, over the von Mises
-// stress), ε̇* = ε̇/ε̇0 and T* the homologous temperature. A particle fails at D ≥ 1. The damage
-// does not soften the stress before failure (the law is uncoupled, as in the 1985 paper and
-// LS-DYNA's *MAT_015). Choices the 1985 paper leaves open are named options (docs/scene.md):
+// stress), ε̇* = ε̇/ε̇0 and T* the homologous temperature. A particle fails at D ≥ 1 (D is held
+// at 1 after). By default the damage does not soften the stress before failure (uncoupled, as in
+// the 1985 paper and LS-DYNA's *MAT_015); `fracture.critical_damage` D_c > 0 couples it, the flow
+// stress (1 − D_c·D) times the undamaged one, as Børvik et al. (2001) do (BodyModel::jcd_coupling,
+// Simulation::hardening_of). Choices the 1985 paper leaves open are named options (docs/scene.md):
 //   - ε̇* is floored at 1 in the log form, as the strength law's rate factor is
 //     (JohnsonCook::rate_factor); the power form is 1 at rest and needs no floor;
 //   - rate_form "log" is the paper's (1 + D4 ln ε̇*); "power" is (1 + ε̇*)^D4, the form Børvik

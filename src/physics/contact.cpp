@@ -64,10 +64,8 @@ double meridian_area(const ParticleSet& ps, int j, bool axi) {
 
 }  // namespace
 
-Contact::Contact(const SceneDesc& scene, const std::vector<BodyModel>& models)
-    : geometry_(scene.geometry), h_(scene.h), gauss_cutoff_(scene.kernel_cutoff), opt_(scene.contact) {
-  signed_ = opt_.formulation == "signed_gap";
-  potential_ = opt_.formulation == "colour_potential";
+Contact::Contact(const ContactSetup& setup, const std::vector<BodyModel>& models)
+    : geometry_(setup.geometry), h_(setup.h), gauss_cutoff_(setup.kernel_cutoff), options_(setup.options) {
   for (const auto& m : models) E_.push_back(m.E);
   body_force_z_.assign(models.size(), 0.0);
 }
@@ -78,7 +76,8 @@ double Contact::reach(const ParticleSet& ps) const {
   double dmax = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i) dmax = std::max(dmax, ps.spacing[i]);
   // The colour potential in axisymmetry: its kernel's kColourCut·h.
-  const double colour = potential_ && geometry_ == Geometry::axisymmetric ? kColourCut : 2.0;
+  const double colour =
+      options_.formulation == ContactFormulation::colour_potential && geometry_ == Geometry::axisymmetric ? kColourCut : 2.0;
   return std::max(colour * h_, std::sqrt(1.25) * dmax) * (1.0 + 1e-9);
 }
 
@@ -98,15 +97,15 @@ void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
   const double w0 = w.value(0.0);
   boundary_.assign(n, 0);
   // Not evaluated ("near" search, farther than the reach from every other body): −1.
-  colour_.assign(n, opt_.boundary_search == "all" ? 0.0 : -1.0);
+  colour_.assign(n, options_.boundary_search == BoundarySearch::all ? 0.0 : -1.0);
   normal_.assign(n, Vec2(0, 0));
   // Eq. 19: V_j = dr·dz (the paper), the particle's current area m/ρ (per radian·r), or the
   // smaller of the two sums ("smaller": a face flagged if either says so — m/ρ keeps a compressed
   // face a face, dr·dz the rows next to the axis, where m/(2πρr) scatters).
-  const bool sq = opt_.colour_volume != "mass_density", md = opt_.colour_volume != "spacing_squared";
+  const bool sq = options_.colour_volume != ColourVolume::mass_density, md = options_.colour_volume != ColourVolume::spacing_squared;
   auto area_md = [&](int j) { return meridian_area(ps, j, axi); };
-  const bool all = opt_.boundary_search == "all";
-  const bool debris_boundary = opt_.debris == "boundary";
+  const bool all = options_.boundary_search == BoundarySearch::all;
+  const bool debris_boundary = options_.debris == DebrisContact::boundary;
   const int count = all ? n : int(near_.size());
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < count; ++k) {
@@ -154,7 +153,7 @@ void Contact::find_boundaries(const ParticleSet& ps, const NeighborList& nl) {
     // contact.debris "boundary": a failed particle near another body is a boundary particle
     // whatever its colour sum (debris packed against the other body, its volume m/ρ grown as it
     // opens up, reads a full support and lost the flag: the other body then ran through it).
-    if (s < opt_.boundary_threshold || (debris_boundary && ps.failed[i])) {
+    if (s < options_.boundary_threshold || (debris_boundary && ps.failed[i])) {
       const double g = grad.norm();
       if (g > 0.0) {
         boundary_[i] = 1;
@@ -308,14 +307,14 @@ void Contact::measure_overlap(const ParticleSet& ps) {
 
 void Contact::paper_forces(const ParticleSet& ps) {
   const bool axi = geometry_ == Geometry::axisymmetric;
-  const double cos_c = std::cos(opt_.critical_angle_deg * M_PI / 180.0);
+  const double cos_c = std::cos(options_.critical_angle_deg * M_PI / 180.0);
   const GaussianRing ring{h_, gauss_cutoff_};
   const CubicSpline2D spline{h_};
-  const double scale = opt_.penalty_scale;
-  const bool use_stiffness = opt_.stiffness_coefficient == "youngs";
-  const bool p_wave = opt_.stiffness_coefficient == "p_wave";
-  const bool approach_only = opt_.damping == "approach_only";
-  const double mu = opt_.friction;
+  const double scale = options_.penalty_scale;
+  const bool use_stiffness = options_.stiffness == StiffnessCoefficient::youngs;
+  const bool p_wave = options_.stiffness == StiffnessCoefficient::p_wave;
+  const bool approach_only = options_.damping == ContactDamping::approach_only;
+  const double mu = options_.friction;
 
   auto pair = [&](int a, int b) {  // a < b
     PairResult r;
@@ -404,13 +403,13 @@ void Contact::paper_forces(const ParticleSet& ps) {
 }
 
 void Contact::signed_gap_forces(const ParticleSet& ps) {
-  const double cos_c = std::cos(opt_.critical_angle_deg * M_PI / 180.0);
+  const double cos_c = std::cos(options_.critical_angle_deg * M_PI / 180.0);
   const CubicSpline2D spline{h_};
-  const double scale = opt_.penalty_scale;
-  const bool approach_only = opt_.damping == "approach_only";
-  const bool p_wave = opt_.stiffness_coefficient == "p_wave";
-  const bool youngs = opt_.stiffness_coefficient == "youngs";
-  const double mu = opt_.friction;
+  const double scale = options_.penalty_scale;
+  const bool approach_only = options_.damping == ContactDamping::approach_only;
+  const bool p_wave = options_.stiffness == StiffnessCoefficient::p_wave;
+  const bool youngs = options_.stiffness == StiffnessCoefficient::youngs;
+  const double mu = options_.friction;
 
   // The pair's geometry and contact stress, computed in (low, high) order (bit-identical from
   // both sides). σ ≤ 0 (separating faster than the spring pushes): no force, no weight.
@@ -525,10 +524,10 @@ void Contact::potential_forces(const ParticleSet& ps) {
   const int nb = int(E_.size());
   const bool axi = geometry_ == Geometry::axisymmetric;
   const CubicSpline2D w{h_};
-  const double scale = opt_.penalty_scale;
-  const bool approach_only = opt_.damping == "approach_only";
-  const bool p_wave = opt_.stiffness_coefficient == "p_wave";
-  const bool youngs = opt_.stiffness_coefficient == "youngs";
+  const double scale = options_.penalty_scale;
+  const bool approach_only = options_.damping == ContactDamping::approach_only;
+  const bool p_wave = options_.stiffness == StiffnessCoefficient::p_wave;
+  const bool youngs = options_.stiffness == StiffnessCoefficient::youngs;
   // The colour's kernel and volumes: plane strain the 2D cubic spline over areas m/ρ per unit
   // depth; axisymmetric the shifted ring kernel (kernel/gaussian_ring.h: ColourRing, cut at
   // kColourCut·h = 3h, it and its gradient zero there) over the rings' volumes m/ρ, so that a
@@ -579,9 +578,9 @@ void Contact::potential_forces(const ParticleSet& ps) {
   chi_.assign(slots, 0.0);
   kbar_.assign(slots, 0.0);
   dbar_.assign(slots, 0.0);
-  kown_.assign(slots, 0.0);
-  cown_.assign(slots, 0.0);
-  gabs_.assign(slots, 0.0);
+  own_spring_k_.assign(slots, 0.0);
+  own_dashpot_c_.assign(slots, 0.0);
+  grad_weight_sum_.assign(slots, 0.0);
   // Pass 1: per particle and other body, the colour c, its gradient and rate, the depth δ, B's
   // colour-weighted modulus k̄ and spacing d̄, and the energy's derivatives: φ = ∂U/∂c (with the
   // rate term's share), ψ = (∂U/∂k̄)/c and χ = (∂U/∂d̄)/c, so that a neighbour j of B enters the
@@ -651,9 +650,9 @@ void Contact::potential_forces(const ParticleSet& ps) {
       kbar_[slot] = kb;
       dbar_[slot] = db;
       const double g2 = ddc * ddc * grad.squaredNorm();
-      kown_[slot] = scale * 0.5 * kmod / d0 * Ai * g2;
-      cown_[slot] = scale * 0.5 * zstar * Ai * g2;
-      gabs_[slot] = gabs;
+      own_spring_k_[slot] = scale * 0.5 * kmod / d0 * Ai * g2;
+      own_dashpot_c_[slot] = scale * 0.5 * zstar * Ai * g2;
+      grad_weight_sum_[slot] = gabs;
       acc[1] += scale * damp * Ai * ddot;
       acc[2] += U;
       acc[3] -= U * ps.drho[i] / ps.rho[i];  // ∂U/∂V_i V̇_i, U ∝ A_i ∝ V_i
@@ -670,7 +669,7 @@ void Contact::potential_forces(const ParticleSet& ps) {
 
   // Pass 2: the force on i, −∂/∂x_i of U_i (its own energies) and of every U_j whose colour
   // holds i, pair by pair, each pair's the same (bit for bit, opposite in plane strain) from both
-  // sides; the stiffness for the step: i's own and its share of j's. (cown_ holds each slot's
+  // sides; the stiffness for the step: i's own and its share of j's. (own_dashpot_c_ holds each slot's
   // dashpot.)
   auto weight = [&](std::size_t slot, int j) {  // j's weight on ∇W in the slot's energy
     return vol(j) * (phi_[slot] + psi_[slot] * (modulus(j) - kbar_[slot]) + chi_[slot] * (ps.spacing[j] - dbar_[slot]));
@@ -688,8 +687,8 @@ void Contact::potential_forces(const ParticleSet& ps) {
     Vec2 f(0, 0);
     double kk = 0.0, cc = 0.0;
     for (int s = 0; s < nb; ++s) {
-      kk += kown_[std::size_t(i) * nb + s];
-      cc += cown_[std::size_t(i) * nb + s];
+      kk += own_spring_k_[std::size_t(i) * nb + s];
+      cc += own_dashpot_c_[std::size_t(i) * nb + s];
     }
     const double Vi = vol(i);
     const int bi = ps.body[i];
@@ -707,10 +706,10 @@ void Contact::potential_forces(const ParticleSet& ps) {
       f += coef * e;
       if (on_i) pv -= kj.w * vweight(si, j) * vol(j) * ps.drho[j] / ps.rho[j];  // ∂U_i/∂V_j V̇_j
       // i's share of j's stiffness (and i's pull on j's: j's share of i's, added on j's side).
-      if (gabs_[sj] > 0.0) {
-        const double frac = Vi * e.norm() / gabs_[sj];
-        kk += kown_[sj] * frac;
-        cc += cown_[sj] * frac;
+      if (grad_weight_sum_[sj] > 0.0) {
+        const double frac = Vi * e.norm() / grad_weight_sum_[sj];
+        kk += own_spring_k_[sj] * frac;
+        cc += own_dashpot_c_[sj] * frac;
       }
     }
     force_[i] = f;
@@ -732,15 +731,16 @@ void Contact::compute(ParticleSet& ps, const NeighborList& same_body) {
   dashpot_.assign(n, 0.0);
   wsum_.assign(n, 0.0);
   measure_overlap(ps);
-  if (potential_) potential_forces(ps);
-  else if (signed_) signed_gap_forces(ps);
+  if (options_.formulation == ContactFormulation::colour_potential) potential_forces(ps);
+  else if (options_.formulation == ContactFormulation::signed_gap) signed_gap_forces(ps);
   else paper_forces(ps);
 
   std::fill(body_force_z_.begin(), body_force_z_.end(), 0.0);
   stable_dt_ = std::numeric_limits<double>::infinity();
   stable_dt_particle_ = -1;
+  const bool colour_potential = options_.formulation == ContactFormulation::colour_potential;
   for (const int i : near_) {
-    if (!potential_ && !boundary_[i]) continue;
+    if (!colour_potential && !boundary_[i]) continue;
     body_force_z_[ps.body[i]] += force_[i][1];
     ps.dv[i] += force_[i] / ps.m[i];
     if (stiff_[i] > 0.0 || dashpot_[i] > 0.0) {
@@ -774,18 +774,19 @@ void Contact::compute(ParticleSet& ps, const NeighborList& same_body) {
 // carries about a seventh of it) and the colour potential's order. Particles already acting
 // keep their pairs' own limit (compute): a new pair there shares the face they already load.
 void Contact::engagement_limit(const ParticleSet& ps) {
-  const double scale = opt_.penalty_scale;
+  const double scale = options_.penalty_scale;
   if (!(scale > 0.0)) return;
-  const bool p_wave = opt_.stiffness_coefficient == "p_wave";
-  const bool youngs = opt_.stiffness_coefficient == "youngs";
+  const bool p_wave = options_.stiffness == StiffnessCoefficient::p_wave;
+  const bool youngs = options_.stiffness == StiffnessCoefficient::youngs;
+  const bool colour_potential = options_.formulation == ContactFormulation::colour_potential;
   for (const int i : near_) {
     if (stiff_[i] > 0.0 || dashpot_[i] > 0.0) continue;
-    if (!potential_ && !boundary_[i]) continue;
+    if (!colour_potential && !boundary_[i]) continue;
     double te = std::numeric_limits<double>::infinity();
     int jn = -1;
     for (int q = cand_.offset[i]; q < cand_.offset[i + 1]; ++q) {
       const int j = cand_.index[q];
-      if (!potential_ && !boundary_[j]) continue;
+      if (!colour_potential && !boundary_[j]) continue;
       const Vec2 r = ps.x[j] - ps.x[i];
       const double dist = r.norm();
       const double dmax = std::max(ps.spacing[i], ps.spacing[j]), dmean = 0.5 * (ps.spacing[i] + ps.spacing[j]);

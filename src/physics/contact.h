@@ -1,68 +1,24 @@
-// CSPH contact: Seo, Min & Lee (2008) penalty contact between deformable SPH bodies
-// (paper §2.3–2.4, Eqs. 16–25; rebuilt in docs/method.md, "Contact: boundary particles and
-// normals" and "Contact: the paper's penalty (CSPH)"), and the signed-gap formulation that
-// holds at penetration speeds (docs/stability.md, "contact at penetration speeds"; docs/method.md,
-// "Contact: signed gap"; the colour potential: "Contact: colour potential").
-//
-// Bodies see each other only through this force: the kernel sums of the continuum run within a
-// body. Each evaluation:
-//  1. boundary particles: colour sum s_i = Σ_j W_ij V_j (2D cubic B-spline in (r, z), same-body
-//     neighbours, plus mirror particles at (−r_j, z_j) in axisymmetry) below `boundary_threshold`
-//     — for the particles within reach of another body only (`boundary_search` "near"), or for
-//     every particle ("all", the paper); with `debris` "boundary" (the default) every failed
-//     particle searched is one whatever its sum (packed debris reads a full support; with "all"
-//     failed particles far from any body are flagged too, and no pair reaches them);
-//  2. outward normals n_i = −∇c/|∇c| from the same sums (Eqs. 18, 20);
-//  3. pairs of boundary particles of different bodies from the candidate list (every pair of
-//     particles of different bodies within the contact's reach plus the neighbour list's skin,
-//     rebuilt with the neighbour list);
-//  4. the average normal n_av (Eqs. 22–23) and the pair's penetration and its rate
-//     ṗ = (U_i − U_j)·n_av (Eq. 25);
-//  5. the force, by `contact.formulation`:
-//     "paper": p = R_i + R_j − |r_ij·n_av| (Eq. 24) within Eq. 21's reach, and Eq. 16,
-//       F_i = −[Z* ṗ + E* p/d0] n_av W_c A_i V_j with Z* = ρ_iC_iρ_jC_j/(ρ_iC_i + ρ_jC_j),
-//       E* = E_iE_j/(E_i + E_j), A_i = 2π r_i h (a length h in plane strain);
-//     "signed_gap": p = R_i + R_j − r_ij·n_av, which keeps growing once the centres have
-//       crossed (the paper's |·| folds over: p falls back to 0 at one spacing of overlap), within
-//       Eq. 21's reach (pairs out to 2h read spurious p from tilted normals and did net work);
-//       the pair's contact stress σ_ij = Z* ṗ + K p/d0, K = 2K_iK_j/(K_i + K_j) (ρc² of the
-//       current state by default), acts on the particles' faces, A_i = V_i/d_i, shared among a
-//       particle's acting pairs by the weights w_ij = W(|r_ij|) / S_i, S_i = Σ_k W(|r_ik|):
-//       F_ij = σ_ij ½(A_i w_ij/S_i + A_j w_ij/S_j) n_av. A flat face pressed by p then carries
-//       exactly σ whatever the kernel or h. Its defaults (scene.cpp) also flag every particle
-//       near another body whose colour sum is short of a full support (threshold 0.99, the
-//       smaller of the dr·dz and m/ρ sums): a shocked face's particles lose the paper's flag.
-//     "colour_potential": no boundary flags, normals or pair normal enter the force. Each
-//       particle i within reach of another body B has a depth δ_i = d_i/2 − s(c_B(x_i)), its
-//       surface past B's, with c_B = Σ_{j∈B} W_ij V_j B's colour at x_i (V_j = m/ρ; plane strain
-//       the 2D cubic spline, axisymmetric the ring kernel with its Gaussian shifted to vanish with
-//       its slope at 3h, kernel/gaussian_ring.h ColourRing, so that a ring's share of a force
-//       follows its volume) read as a height s above B's surface on a flat face's curve
-//       (past one h of depth δ goes on linearly in c), and an energy U_iB = ½ (K/2) δ_i² A_i/d0
-//       (A_i = V_i/d_i its face; K as the signed gap's, B's modulus and d0's spacing B's
-//       colour-weighted means). The force is −∂U/∂x of every particle whose position enters U_iB:
-//       pair forces w_ij(−∇_i W_ij) with w_ij = ∂U_i/∂W_ij + ∂U_j/∂W_ji (through c, the means),
-//       equal and opposite (central in plane strain): with ρ, c, m, d held it is the exact
-//       gradient of Σ U (tests/unit/colour_potential_test.cpp), so the springs store energy and
-//       give it back, and cannot make it as a slide's switching pair normals do
-//       (docs/stability.md, "A pressed slide creates energy"); what Σ U still gains without work
-//       comes through the volumes m/ρ and K as the state moves (volume_power()). A flat face
-//       pressed by p carries K p/d0, half from each side's energy. The rate term ½ Z* δ̇_i acts
-//       along the same gradient (power −½ Z* A_i δ̇_i² ≤ 0); the sum is never attractive.
-//       No friction (refused with contact.friction > 0).
-//  All apply F_j = −F_i (momentum to round-off), scaled by `penalty_scale`, never attractive.
-//  With `contact.friction` μ > 0 a tangential force opposes the pair's slip, bounded by μ times
-//  the pair's normal force and below that a dashpot of the pair's normal rate coefficient
-//  (physics/friction.h: coulomb_tangential); its dissipation joins the rate term's (damping_power).
-//
-// Also per evaluation: the overlap (run health, independent of the formulation): for every
-// particle i within reach of another body B, how far its surface is past B's. B's colour at x_i,
-// c_B = Σ_{j∈B} W_ij A_j (the colour sum above, over B's particles), is read as a height s of x_i
-// above B's surface on the curve of a flat face, c(s) = ∫∫ W over a half-plane (the lattice sum's
-// continuum limit), and δ_i = max(0, d_i/2 − s). A flat face reads exactly what it is to the
-// lattice sum's error; a convex face reads less (its colour at a given depth is lower), depths
-// beyond 2h read 2h + d_i/2. No boundary flag or normal enters, so a shocked, disordered face
-// reads as well as a lattice one. And the stiffness the time step must respect (stable_dt).
+// Contact between bodies: bodies see each other only through this force (the continuum's kernel
+// sums run within a body). Three formulations, one per `contact.formulation`, each derived in
+// docs/method.md:
+//   "paper"            Seo, Min & Lee (2008) Eqs. 16–25: boundary particles by their colour sums,
+//                      normals, the pair's penetration p = R_i + R_j − |r_ij·n_av| and the
+//                      penalty F = −[Z* ṗ + E* p/d0] n_av W_c A_i V_j ("Contact: the paper's
+//                      penalty (CSPH)");
+//   "signed_gap"       the same pairs with a signed p that keeps growing past crossed centres
+//                      and a face stress σ = Z* ṗ + K p/d0 shared by the pair weights, so a
+//                      flat face pressed by p carries exactly σ ("Contact: signed gap");
+//   "colour_potential" no flags or pair normals: each particle's depth past the other body's
+//                      surface, read from that body's colour, stores U = ½ (K/2) δ² A/d0, and the
+//                      force is −∂U/∂x, so a slide cannot create energy ("Contact: colour
+//                      potential"; docs/stability.md, "A pressed slide creates energy").
+// Every evaluation: boundaries and normals (find_boundaries), the overlap of every particle
+// near another body (measure_overlap: run health, the same for every formulation), the
+// formulation's forces, and the stiffness the time step must respect (stable_dt,
+// engagement_limit). Pair forces are equal and opposite (axial momentum to round-off; the
+// colour potential's are central in plane strain only), scaled by `penalty_scale`, never
+// attractive; `contact.friction` μ > 0 adds a Coulomb force (physics/friction.h) to the paper's
+// and the signed gap's pairs. Options: physics/contact_options.h (typed, decided once).
 #pragma once
 
 #include <limits>
@@ -70,7 +26,7 @@
 
 #include "core/particles.h"
 #include "neighbor/cell_list.h"
-#include "scene/scene.h"
+#include "physics/contact_options.h"
 
 namespace csph {
 
@@ -79,7 +35,7 @@ struct BodyModel;
 class Contact {
  public:
 
-  Contact(const SceneDesc& scene, const std::vector<BodyModel>& models);
+  Contact(const ContactSetup& setup, const std::vector<BodyModel>& models);
 
   // Largest centre distance at which a pair can act, m (≤ this plus the skin: the candidates).
   double reach(const ParticleSet& ps) const;
@@ -114,7 +70,7 @@ class Contact {
   void restore_spring_energy(double e) { spring_energy_ = e; }  // from a checkpoint
   // True when spring_energy() is the energy the forces derive from (the colour potential); the
   // paper's and the signed gap's ½ k p² is the current pair geometry's, an estimate mid-contact.
-  bool spring_energy_exact() const { return potential_; }
+  bool spring_energy_exact() const { return options_.formulation == ContactFormulation::colour_potential; }
   // colour_potential: the rate at which Σ U changes through the particles' volumes V = m/ρ alone
   // (their ρ̇ at the evaluation), W: energy the springs gain or lose with no force doing work —
   // the forces are the gradient of Σ U in the positions only (docs/stability.md). 0 otherwise.
@@ -138,8 +94,8 @@ class Contact {
            csph::capacity_bytes(E_) + csph::capacity_bytes(phi_) + csph::capacity_bytes(phis_) +
            csph::capacity_bytes(psi_) + csph::capacity_bytes(vpow_) +
            csph::capacity_bytes(chi_) + csph::capacity_bytes(kbar_) + csph::capacity_bytes(dbar_) +
-           csph::capacity_bytes(kown_) +
-           csph::capacity_bytes(cown_) + csph::capacity_bytes(gabs_);
+           csph::capacity_bytes(own_spring_k_) +
+           csph::capacity_bytes(own_dashpot_c_) + csph::capacity_bytes(grad_weight_sum_);
   }
 
  private:
@@ -153,9 +109,7 @@ class Contact {
   Geometry geometry_;
   double h_;
   double gauss_cutoff_;
-  ContactDesc opt_;
-  bool signed_ = false;
-  bool potential_ = false;
+  ContactOptions options_;
   std::vector<double> E_;    // per body: Young's modulus
 
   NeighborList cand_;        // cross-body candidates (all particles), from set_candidates
@@ -169,7 +123,7 @@ class Contact {
   // colour_potential, per particle and other body (index i·bodies + b): φ = ∂U/∂c, ψ and χ (the
   // energy's derivatives by B's mean modulus and spacing, over c), those means, the spring's and
   // the dashpot's stiffness of the particle's own energy, Σ_j V_j |∇_i W_ij|.
-  std::vector<double> phi_, phis_, psi_, chi_, kbar_, dbar_, kown_, cown_, gabs_;
+  std::vector<double> phi_, phis_, psi_, chi_, kbar_, dbar_, own_spring_k_, own_dashpot_c_, grad_weight_sum_;
   std::vector<double> vpow_;  // per particle: its energies' ∂U/∂V_j V̇_j
   std::vector<double> body_force_z_;
   int active_pairs_ = 0;

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "core/particles.h"
-#include "io/snapshot.h"
+#include "core/geometry.h"
 #include "neighbor/cell_list.h"
 #include "physics/pair_kernels.h"
 

@@ -26,9 +26,10 @@
 #include "physics/contact.h"
 #include "physics/pair_kernels.h"
 #include "run/checks.h"
+#include "scene/history_columns.h"
 #include "run/dt_watch.h"
 #include "run/perforation.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "sim/fields.h"
 #include "sim/simulation.h"
 
@@ -96,27 +97,21 @@ class History {
     damage_ = std::find(mods.begin(), mods.end(), "fracture_johnson_cook") != mods.end();
     fracture_ = damage_ || std::find(mods.begin(), mods.end(), "fracture_pmin") != mods.end();
     thermal_ = std::find(mods.begin(), mods.end(), "temperature_plastic_heating") != mods.end();
-    std::ostringstream h;
-    h << "time_s,step,dt_s,kinetic_J,internal_J,contact_stored_J,contact_damped_J,total_J,"
-         "momentum_z_kgmps,abs_momentum_z_kgmps";
-    for (const auto& b : sim.scene().bodies)
-      h << "," << b.name << ".mean_vz_mps," << b.name << ".momentum_z_kgmps";
-    for (const auto& p : sim.scene().probes)
-      h << ",probe." << p.name << ".vz_mps,probe." << p.name << ".vr_mps,probe." << p.name
-        << ".stress_zz_Pa,probe." << p.name << ".pressure_Pa,probe." << p.name << ".uz_m";
-    if (sim.contact()) h << ",contact_force_N,contact_pairs,overlap_m,overlap_spacings,contact_work_J,contact_created_J";
     walls_ = std::any_of(sim.scene().walls.begin(), sim.scene().walls.end(),
                          [](const WallDesc& w) { return w.method != "mirror"; });
     grips_ = sim.held_particles() > 0;
-    if (walls_) h << ",wall_J";
-    if (grips_) h << ",grip_work_J";
-    if (plastic_) h << ",plastic_J,max_plastic_strain";
-    if (fracture_) h << ",failed_count,failed_debris";
-    if (damage_) h << ",max_damage";
-    if (thermal_) h << ",max_temperature_K";
-    h << ",escaped_particles";
-    for (const auto& b : sim.scene().bodies)
-      h << "," << b.name << ".length_m," << b.name << ".max_radius_m";
+    HistoryModules m;
+    m.contact = sim.contact() != nullptr;
+    m.walls = walls_;
+    m.grips = grips_;
+    m.plastic = plastic_;
+    m.fracture = fracture_;
+    m.damage = damage_;
+    m.thermal = thermal_;
+    const std::vector<std::string> columns = history_columns(sim.scene(), m);
+    columns_ = columns.size();
+    std::ostringstream h;
+    for (std::size_t k = 0; k < columns.size(); ++k) h << (k ? "," : "") << columns[k];
     if (resume_step >= 0) {
       write_file_atomic(path, history_rows_up_to(read_regular_file(path, kMaxTextFileBytes, "history"), h.str(),
                                                  resume_step, path));
@@ -178,7 +173,11 @@ class History {
       rmax[b] = std::max(rmax[b], std::abs(ps.x[i][0]) + half);
     }
     for (std::size_t b = 0; b < nb; ++b) r << "," << fmt17(zhi[b] - zlo[b]) << "," << fmt17(rmax[b]);
-    out_ << r.str() << "\n";
+    const std::string line = r.str();
+    if (std::size_t(std::count(line.begin(), line.end(), ',')) + 1 != columns_)
+      throw std::logic_error("history.csv: a row of " + std::to_string(std::count(line.begin(), line.end(), ',') + 1) +
+                             " values under " + std::to_string(columns_) + " columns (scene/history_columns.cpp)");
+    out_ << line << "\n";
     out_.flush();
     if (!out_) throw IoError("history.csv: write failed (disk full?)");
     return esc;
@@ -189,6 +188,7 @@ class History {
   std::vector<int> probes_;
   std::vector<Vec2> x0_;
   bool plastic_ = false, fracture_ = false, damage_ = false, thermal_ = false, walls_ = false, grips_ = false;
+  std::size_t columns_ = 0;  // the header's (scene/history_columns.h)
   std::ofstream out_;
 };
 
@@ -603,14 +603,12 @@ RunResult run_scene(Simulation& sim, const RunOptions& opt) {
   auto write_frame = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = OutputStall::thread_cpu_s();
-    // A frame consumer that renders will be busy from now on: the core it is to have is given up
-    // first, before the snapshot and before the renderer is woken, not at the next step. Woken
-    // while both cores ran solver threads, the renderer (SCHED_IDLE notwithstanding) and the
-    // writer took the core of the solver's thread that woke them, mid-hand-over, for 1-3 ms
-    // (perf sched, Linux 6.18), and a renderer still warming up shared that thread's core in
-    // slices of a tick; onto a core left idle they go there. The renderer is woken first, onto
-    // the idle core; then the writer, which takes that core from it (a core that runs only
-    // SCHED_IDLE work counts as idle).
+    // A frame consumer that renders is busy from now on, so the core it is to have is given up
+    // first, before the snapshot and before the renderer is woken: a thread woken while every
+    // core runs a solver thread takes the waker's core (for 1–3 ms, measured), one woken onto an
+    // idle core goes there. The renderer is woken first, onto the idle core; then the writer
+    // (a core that runs only SCHED_IDLE work counts as idle). docs/performance.md, "Output and
+    // rendering off the critical path".
     if (opt.on_frame && opt.consumer_busy && solver_threads > 1) set_team(solver_threads - 1);
     char name[64];
     std::snprintf(name, sizeof name, "vtp/frame_%05zu.vtp", frames.size());

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "io/files.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "scene/shapes.h"
 
 namespace csph {

@@ -7,7 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
+#include "scene/history_columns.h"
 #include "scene/shapes.h"
 
 namespace csph {
@@ -217,22 +218,11 @@ ShapeDesc parse_shape(const JsonNode& n, const std::string& default_nose_end) {
   return s;
 }
 
-// The history.csv columns a check may name (those the run driver writes, src/run/driver.cpp).
+// The history.csv columns a check may name: any a run of this scene can write
+// (scene/history_columns.h, the list the run driver writes its header from).
 bool is_history_column(const std::string& c, const SceneDesc& sc) {
-  static const std::vector<std::string> always{
-      "time_s", "step", "dt_s", "kinetic_J", "internal_J", "contact_stored_J", "contact_damped_J", "total_J",
-      "momentum_z_kgmps", "abs_momentum_z_kgmps", "contact_force_N", "contact_pairs", "overlap_m",
-      "overlap_spacings", "plastic_J",
-      "max_plastic_strain", "failed_count", "failed_debris", "max_damage", "max_temperature_K", "escaped_particles",
-      "contact_work_J", "contact_created_J", "wall_J", "grip_work_J"};
-  if (std::find(always.begin(), always.end(), c) != always.end()) return true;
-  for (const auto& b : sc.bodies)
-    for (const char* q : {".mean_vz_mps", ".momentum_z_kgmps", ".length_m", ".max_radius_m"})
-      if (c == b.name + q) return true;
-  for (const auto& p : sc.probes)
-    for (const char* q : {"vz_mps", "vr_mps", "stress_zz_Pa", "pressure_Pa", "uz_m"})
-      if (c == "probe." + p.name + "." + q) return true;
-  return false;
+  const std::vector<std::string> all = history_columns(sc, HistoryModules::all());
+  return std::find(all.begin(), all.end(), c) != all.end();
 }
 
 CheckDesc parse_check(const JsonNode& n, const SceneDesc& sc) {

@@ -133,7 +133,7 @@ struct WallDesc {
 
 struct ContactDesc {
   std::string method = "csph";      // "csph" | "rsph" | "none"
-  std::string formulation = "signed_gap";  // "signed_gap" (contact.h) | "paper" (Eqs. 16, 21, 24)
+  std::string formulation = "signed_gap";  // "paper" (Eqs. 16, 21, 24) | "signed_gap" | "colour_potential" (contact.h)
   std::string boundary_search = "near";  // colour sums: "near" (within reach of another body) | "all"
   double boundary_threshold = 0.99; // s_b: colour sum below it marks a boundary particle (paper: 0.88)
   double critical_angle_deg = 70.0; // θc of Eq. 22

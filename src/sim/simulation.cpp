@@ -12,6 +12,7 @@
 #include "physics/friction.h"
 #include "physics/nonlocal_average.h"
 #include "scene/build.h"
+#include "scene/laws.h"
 
 namespace csph {
 
@@ -74,20 +75,20 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
     models_.push_back(bm);
   }
 
-  cprm_.geometry = scene_.geometry;
-  cprm_.kernel = kernel_type_from_name(scene_.kernel);
-  cprm_.h = scene_.h;
-  cprm_.cutoff = scene_.kernel_cutoff;
-  cprm_.alpha = scene_.visc_alpha;
-  cprm_.beta = scene_.visc_beta;
-  cprm_.balsara = scene_.visc_shear_correction == "balsara";
-  cprm_.balsara_failed = scene_.visc_failed_shear_correction == "balsara";
-  cprm_.art_epsilon = scene_.art_epsilon;
-  cprm_.art_exponent = scene_.art_exponent;
-  cprm_.art_spacing = scene_.h / scene_.nph;
-  cprm_.energy = true;
-  cprm_.correct_gradient = scene_.gradient_correction == "normalized";
-  cprm_.axis_correction = scene_.axis_correction == "uniform_stress" && cprm_.kernel == KernelType::gaussian_ring;
+  continuum_.geometry = scene_.geometry;
+  continuum_.kernel = kernel_type_from_name(scene_.kernel);
+  continuum_.h = scene_.h;
+  continuum_.cutoff = scene_.kernel_cutoff;
+  continuum_.alpha = scene_.visc_alpha;
+  continuum_.beta = scene_.visc_beta;
+  continuum_.balsara = scene_.visc_shear_correction == "balsara";
+  continuum_.balsara_failed = scene_.visc_failed_shear_correction == "balsara";
+  continuum_.art_epsilon = scene_.art_epsilon;
+  continuum_.art_exponent = scene_.art_exponent;
+  continuum_.art_spacing = scene_.h / scene_.nph;
+  continuum_.energy = true;
+  continuum_.correct_gradient = scene_.gradient_correction == "normalized";
+  continuum_.axis_correction = scene_.axis_correction == "uniform_stress" && continuum_.kernel == KernelType::gaussian_ring;
 
   const bool axi = scene_.geometry == Geometry::axisymmetric;
   filter_.include_self = axi;  // the ring kernel's self term; the area form's self image
@@ -95,12 +96,12 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   filter_.same_body_only = scene_.contact.method != "rsph";
   skin_ = 0.1 * scene_.h;
 
-  if (!axi) modules_.push_back(std::string("continuum_") + to_string(cprm_.kernel));
-  else if (area_weighted(cprm_)) modules_.push_back(std::string("continuum_area_weighted_") + to_string(cprm_.kernel));
+  if (!axi) modules_.push_back(std::string("continuum_") + to_string(continuum_.kernel));
+  else if (area_weighted(continuum_)) modules_.push_back(std::string("continuum_area_weighted_") + to_string(continuum_.kernel));
   else modules_.push_back("continuum_ring_kernel");
-  if (cprm_.correct_gradient) modules_.push_back("gradient_correction");
-  if (cprm_.axis_correction) modules_.push_back("axis_correction");
-  if (cprm_.art_epsilon > 0.0) modules_.push_back("artificial_stress");
+  if (continuum_.correct_gradient) modules_.push_back("gradient_correction");
+  if (continuum_.axis_correction) modules_.push_back("axis_correction");
+  if (continuum_.art_epsilon > 0.0) modules_.push_back("artificial_stress");
   modules_.push_back("eos_mie_gruneisen");
   if (any_strength) modules_.push_back("elasticity_jaumann");
   if (any_plastic) modules_.push_back("plasticity_von_mises");
@@ -119,7 +120,7 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
   if (scene_.visc_alpha > 0.0 || scene_.visc_beta > 0.0) modules_.push_back("artificial_viscosity");
   modules_.push_back("energy_equation");
   if (multi && scene_.contact.method == "csph") {
-    contact_ = std::make_unique<Contact>(scene_, models_);
+    contact_ = std::make_unique<Contact>(contact_setup(scene_), models_);
     modules_.push_back("contact_csph");
   } else if (multi && scene_.contact.method == "rsph") {
     modules_.push_back("contact_rsph_kernel");
@@ -136,13 +137,13 @@ Simulation::Simulation(SceneDesc scene) : scene_(std::move(scene)) {
 
   // Paper Eq. 13: m_i = V_i Σ_j ρ_j W_ij V_j (the kernel-smoothed density times the volume).
   if (scene_.mass == "eq13") {
-    cells_.build(ps_.x, kernel_support(cprm_) + skin_);
+    cells_.build(ps_.x, kernel_support(continuum_) + skin_);
     cells_.neighbors(ps_.x, ps_.body, filter_, nl_);
     std::vector<double> vol(ps_.size()), smooth;
     ParticleSet tmp = ps_;
     for (std::size_t i = 0; i < ps_.size(); ++i) vol[i] = ps_.m[i] / ps_.rho[i];
     for (std::size_t i = 0; i < ps_.size(); ++i) tmp.m[i] = ps_.rho[i] * vol[i];
-    summation_density(tmp, nl_, cprm_, smooth);  // Σ_j ρ_j V_j W_ij
+    summation_density(tmp, nl_, continuum_, smooth);  // Σ_j ρ_j V_j W_ij
     for (std::size_t i = 0; i < ps_.size(); ++i) ps_.m[i] = vol[i] * smooth[i];
   }
 
@@ -197,7 +198,7 @@ void Simulation::mirror_point(const WallDesc& w, Vec2& x) const {
 }
 
 void Simulation::build_neighbors(const std::vector<Vec2>& x) {
-  const double reach = kernel_support(cprm_) + skin_;
+  const double reach = kernel_support(continuum_) + skin_;
   if (need_real_list_) {
     cells_.build(x, reach);
     cells_.neighbors(x, ps_.body, filter_, nl_);
@@ -219,7 +220,7 @@ void Simulation::build_neighbors(const std::vector<Vec2>& x) {
         ghost_wall_.push_back(int(w));
       }
   }
-  aug_.resize(n + ghost_parent_.size());
+  with_ghosts_.resize(n + ghost_parent_.size());
   std::vector<Vec2> xa(x);
   std::vector<int> body(ps_.body);
   for (std::size_t g = 0; g < ghost_parent_.size(); ++g) {
@@ -228,8 +229,8 @@ void Simulation::build_neighbors(const std::vector<Vec2>& x) {
     xa.push_back(p);
     body.push_back(ps_.body[ghost_parent_[g]]);
   }
-  aug_cells_.build(xa, reach);
-  aug_cells_.neighbors(xa, body, filter_, aug_nl_);
+  ghost_cells_.build(xa, reach);
+  ghost_cells_.neighbors(xa, body, filter_, ghost_list_);
 }
 
 void Simulation::rebuild_neighbors() {
@@ -239,10 +240,10 @@ void Simulation::rebuild_neighbors() {
 
 Simulation::MemoryUse Simulation::memory_use() const {
   MemoryUse m;
-  m.particles = ps_.capacity_bytes() + aug_.capacity_bytes() + capacity_bytes(ghost_parent_) +
+  m.particles = ps_.capacity_bytes() + with_ghosts_.capacity_bytes() + capacity_bytes(ghost_parent_) +
                 capacity_bytes(ghost_wall_);
-  m.neighbor_lists = nl_.capacity_bytes() + aug_nl_.capacity_bytes() + cells_.capacity_bytes() +
-                     aug_cells_.capacity_bytes() + capacity_bytes(x_at_build_);
+  m.neighbor_lists = nl_.capacity_bytes() + ghost_list_.capacity_bytes() + cells_.capacity_bytes() +
+                     ghost_cells_.capacity_bytes() + capacity_bytes(x_at_build_);
   if (contact_) m.contact = contact_->capacity_bytes() + capacity_bytes(contact_force_old_);
   m.integrator = capacity_bytes(vh_) + capacity_bytes(rhoh_) + capacity_bytes(eh_) + capacity_bytes(Sh_) +
                  capacity_bytes(v_old_) + capacity_bytes(dep_) + capacity_bytes(ef_) + capacity_bytes(dep_avg_) +
@@ -257,10 +258,10 @@ void Simulation::refresh_ghosts() {
   // the scalars copied.
   const int n = int(ps_.size());
   auto copy_real = [n](auto& dst, const auto& src) { std::copy(src.begin(), src.begin() + n, dst.begin()); };
-  copy_real(aug_.x, ps_.x); copy_real(aug_.v, ps_.v); copy_real(aug_.rho, ps_.rho);
-  copy_real(aug_.e, ps_.e); copy_real(aug_.S, ps_.S); copy_real(aug_.m, ps_.m);
-  copy_real(aug_.spacing, ps_.spacing); copy_real(aug_.body, ps_.body);
-  copy_real(aug_.p, ps_.p); copy_real(aug_.cs, ps_.cs); copy_real(aug_.failed, ps_.failed);
+  copy_real(with_ghosts_.x, ps_.x); copy_real(with_ghosts_.v, ps_.v); copy_real(with_ghosts_.rho, ps_.rho);
+  copy_real(with_ghosts_.e, ps_.e); copy_real(with_ghosts_.S, ps_.S); copy_real(with_ghosts_.m, ps_.m);
+  copy_real(with_ghosts_.spacing, ps_.spacing); copy_real(with_ghosts_.body, ps_.body);
+  copy_real(with_ghosts_.p, ps_.p); copy_real(with_ghosts_.cs, ps_.cs); copy_real(with_ghosts_.failed, ps_.failed);
   const int ng = int(ghost_parent_.size());
 #pragma omp parallel for schedule(static)
   for (int g = 0; g < ng; ++g) {
@@ -268,9 +269,9 @@ void Simulation::refresh_ghosts() {
     const WallDesc& w = scene_.walls[ghost_wall_[g]];
     Vec2 x = ps_.x[i];
     mirror_point(w, x);
-    aug_.x[k] = x;
+    with_ghosts_.x[k] = x;
     const Vec2 nn = w.normal;
-    aug_.v[k] = ps_.v[i] - 2.0 * ps_.v[i].dot(nn) * nn;
+    with_ghosts_.v[k] = ps_.v[i] - 2.0 * ps_.v[i].dot(nn) * nn;
     // R S Rᵀ for the in-plane block [[rr, rz], [rz, zz]]; the hoop component is unchanged.
     const double a = 1.0 - 2.0 * nn[0] * nn[0], b = -2.0 * nn[0] * nn[1], d = 1.0 - 2.0 * nn[1] * nn[1];
     const Sym4& S = ps_.S[i];
@@ -279,14 +280,14 @@ void Simulation::refresh_ghosts() {
     Sg.zz = b * b * S.rr + 2.0 * b * d * S.rz + d * d * S.zz;
     Sg.rz = a * b * S.rr + (a * d + b * b) * S.rz + b * d * S.zz;
     Sg.tt = S.tt;
-    aug_.S[k] = Sg;
+    with_ghosts_.S[k] = Sg;
     // A symmetry plane: the ghost always acts, so the wall carries tension as the plane between
     // two welded RSPH bodies does (a body does not rebound from it; "projection" lets go).
     // Switching ghosts off while a particle pulls away was tried: the rod on the anvil then
     // gained 9 % energy and chattered on and off the plane (tests/cases/wall_test.cpp).
-    aug_.rho[k] = ps_.rho[i]; aug_.e[k] = ps_.e[i]; aug_.m[k] = ps_.m[i];
-    aug_.spacing[k] = ps_.spacing[i]; aug_.body[k] = ps_.body[i];
-    aug_.p[k] = ps_.p[i]; aug_.cs[k] = ps_.cs[i]; aug_.failed[k] = ps_.failed[i];
+    with_ghosts_.rho[k] = ps_.rho[i]; with_ghosts_.e[k] = ps_.e[i]; with_ghosts_.m[k] = ps_.m[i];
+    with_ghosts_.spacing[k] = ps_.spacing[i]; with_ghosts_.body[k] = ps_.body[i];
+    with_ghosts_.p[k] = ps_.p[i]; with_ghosts_.cs[k] = ps_.cs[i]; with_ghosts_.failed[k] = ps_.failed[i];
   }
 }
 
@@ -306,7 +307,7 @@ void Simulation::evaluate() {
     drift2 = 0.0;
   }
   cells_.set_drift(std::sqrt(drift2));
-  aug_cells_.set_drift(std::sqrt(drift2));
+  ghost_cells_.set_drift(std::sqrt(drift2));
   double t1 = now();
   timers_.neighbors += t1 - t0;
   update_material(false);
@@ -317,12 +318,12 @@ void Simulation::evaluate() {
     // The continuum sums over the real particles and the walls' ghosts; the rates of the real
     // ones are kept.
     refresh_ghosts();
-    continuum_rates(aug_, aug_nl_, cprm_);
+    continuum_rates(with_ghosts_, ghost_list_, continuum_);
     auto back = [n](auto& dst, const auto& src) { std::copy(src.begin(), src.begin() + n, dst.begin()); };
-    back(ps_.dv, aug_.dv); back(ps_.drho, aug_.drho); back(ps_.de, aug_.de);
-    back(ps_.D, aug_.D); back(ps_.spin, aug_.spin); back(ps_.mu_max, aug_.mu_max);
+    back(ps_.dv, with_ghosts_.dv); back(ps_.drho, with_ghosts_.drho); back(ps_.de, with_ghosts_.de);
+    back(ps_.D, with_ghosts_.D); back(ps_.spin, with_ghosts_.spin); back(ps_.mu_max, with_ghosts_.mu_max);
   } else {
-    continuum_rates(ps_, nl_, cprm_);
+    continuum_rates(ps_, nl_, continuum_);
   }
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
@@ -440,7 +441,7 @@ StepLimit Simulation::choose_dt() const {
     const double sound = h / (c + ps_.v[i].norm());
     // Failed particles without viscous shear (viscosity.failed_shear_correction "balsara") do not
     // set the step through the viscosity: debris closing fast had collapsed it (issue 33).
-    const bool debris = cprm_.balsara_failed && ps_.failed[i];
+    const bool debris = continuum_.balsara_failed && ps_.failed[i];
     const double visc = debris ? std::numeric_limits<double>::infinity()
                                : h / (c + 1.2 * (scene_.visc_alpha * c + scene_.visc_beta * ps_.mu_max[i]));
     const double a = ps_.dv[i].norm();
@@ -668,10 +669,10 @@ std::optional<Instability> Simulation::check() const {
 Simulation::Escapees Simulation::escapees() const {
   Escapees r;
   r.speed_limit = kFastFactor * max_initial_speed_;
-  const NeighborList& nl = ghosts_ ? aug_nl_ : nl_;
-  const ParticleSet& ps = ghosts_ ? aug_ : ps_;  // positions as the list knows them
+  const NeighborList& nl = ghosts_ ? ghost_list_ : nl_;
+  const ParticleSet& ps = ghosts_ ? with_ghosts_ : ps_;  // positions as the list knows them
   const int n = int(ps_.size());
-  const double rc2 = kernel_support(cprm_) * kernel_support(cprm_);
+  const double rc2 = kernel_support(continuum_) * kernel_support(continuum_);
   long iso = 0, fast = 0, total = 0, debris = 0;
 #pragma omp parallel for schedule(static) reduction(+ : iso, fast, total, debris)
   for (int i = 0; i < n; ++i) {

@@ -77,7 +77,7 @@ class Simulation {
   const SceneDesc& scene() const { return scene_; }
   const ParticleSet& particles() const { return ps_; }
   ParticleSet& particles() { return ps_; }
-  const std::vector<BodyModel>& bodies() const { return models_; }
+  const std::vector<BodyModel>& body_models() const { return models_; }
   double time() const { return t_; }
   long step() const { return step_; }
   const StepLimit& last_limit() const { return limit_; }
@@ -141,9 +141,9 @@ class Simulation {
 
   // What the continuum pair loop reads (benchmarks count its pairs): the particles and list it
   // sums over (with mirror walls, the real particles and their ghosts), and its parameters.
-  const ParticleSet& continuum_particles() const { return ghosts_ ? aug_ : ps_; }
-  const NeighborList& continuum_list() const { return ghosts_ ? aug_nl_ : nl_; }
-  const ContinuumParams& continuum_params() const { return cprm_; }
+  const ParticleSet& continuum_particles() const { return ghosts_ ? with_ghosts_ : ps_; }
+  const NeighborList& continuum_list() const { return ghosts_ ? ghost_list_ : nl_; }
+  const ContinuumParams& continuum_params() const { return continuum_; }
   // Rebuilds the lists at the current positions, as a step does once the skin is used up
   // (benchmarks time it). The sums do not change: the list keeps every pair within reach.
   void rebuild_neighbors();
@@ -167,7 +167,7 @@ class Simulation {
   ParticleSet ps_;
   std::vector<BodyModel> models_;
   std::vector<std::string> modules_;
-  ContinuumParams cprm_;
+  ContinuumParams continuum_;
   CellList cells_;
   NeighborList nl_;
   NeighborFilter filter_;
@@ -191,12 +191,12 @@ class Simulation {
   double grip_power_ = 0.0;  // the grips' power at the last evaluation, W
   bool any_jc_ = false;
   long eos_beyond_ = 0;  // particles past the EOS's valid range at the last material update
-  // Mirror walls: ghost particles (in `aug_`, after the real ones) and their list.
+  // Mirror walls: ghost particles (in `with_ghosts_`, after the real ones) and their list.
   bool ghosts_ = false;
   std::vector<int> ghost_parent_, ghost_wall_;
-  ParticleSet aug_;
-  CellList aug_cells_;
-  NeighborList aug_nl_;
+  ParticleSet with_ghosts_;
+  CellList ghost_cells_;
+  NeighborList ghost_list_;
   bool need_real_list_ = true;  // the real-particle list nl_ (contact, or no ghosts)
   void apply_walls();
   Timers timers_;

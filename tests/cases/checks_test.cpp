@@ -11,7 +11,7 @@
 #include "csv_support.h"
 #include "run/checks.h"
 #include "run/driver.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "sim/simulation.h"
 
 using namespace csph;

@@ -126,7 +126,10 @@ TEST_CASE("overlap: a block driven through another without contact force reads v
     }
     CHECK(rows >= 9);
     const json s = read_json(std::string(CSPH_BINARY_DIR) + "/" + dir + "/summary.json");
-    CHECK(s["contact"]["max_overlap_spacings"].get<double>() > 2.5);
+    // The summary's deepest overlap is the last row's, the true v t at the end (2.475 spacings),
+    // within the rows' tolerance (measured: 2.591, the lattice sum's +4.7 %).
+    const double end_overlap = v * 3e-6 / d0;
+    CHECK(std::abs(s["contact"]["max_overlap_spacings"].get<double>() - end_overlap) <= 0.06 * end_overlap + 0.02);
     CHECK(s["warnings"].dump().find("interpenetrated") != std::string::npos);
   }
   // A block placed 0.3 d0 into the other (the most t = 0 allows: no particle inside the other
@@ -291,6 +294,8 @@ TEST_CASE("the paper's formulation is unchanged: its penetration folds over past
     for (std::size_t i = 0; i < ps.size(); ++i)
       if (std::abs(ps.x[i][0]) < 10 * d0) pmax = std::max(pmax, sim.contact()->penetration()[i]);
     INFO(f << ": deepest pair penetration " << pmax / d0 << " d0 at a true overlap of 1.4 d0");
+    // The paper's fold: 1.4 d0 in, the crossed face pairs have r·n = −0.4 d0, so p = d0 − |r·n| =
+    // 0.6 d0 exactly (measured: 0.600 d0); the bound says only that it did not grow with the overlap.
     if (std::string(f) == "paper") CHECK(pmax < 0.61 * d0);
     else CHECK(pmax == Approx(1.4 * d0).epsilon(1e-6));
   }

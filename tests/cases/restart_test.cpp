@@ -12,7 +12,7 @@
 
 #include "io/files.h"
 #include "run/driver.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "run_support.h"
 
 using namespace csph;

@@ -428,7 +428,7 @@ Drift rigid_body_drift(double speed, long steps) {
   if (e0 > 0) d.energy_change /= e0;
   double x_max = 0;
   for (const Vec2& x : sim.particles().x) x_max = std::max(x_max, x.norm());
-  const BodyModel& m = sim.bodies().at(0);
+  const BodyModel& m = sim.body_models().at(0);
   const double c_l = std::sqrt(m.eos.c0 * m.eos.c0 + 4.0 * m.G / (3.0 * m.rho0));
   d.speed_bound = speed == 0.0 ? std::numeric_limits<double>::epsilon() * c_l
                                : steps * std::numeric_limits<double>::epsilon() * x_max / sim.scene().spacing() * c_l;

@@ -145,7 +145,7 @@ TEST_CASE("Taylor impact: plastic heating is the Taylor-Quinney share of the pla
   Simulation sim(sc);
   while (sim.time() < sc.end_s * (1 - 1e-12)) sim.advance();
   const auto& ps = sim.particles();
-  const BodyModel& bm = sim.bodies()[0];
+  const BodyModel& bm = sim.body_models()[0];
   double heat = 0, tmax = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     heat += ps.m[i] * bm.specific_heat * (ps.temperature[i] - bm.jc.T_room);

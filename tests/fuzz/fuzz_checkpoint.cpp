@@ -12,7 +12,7 @@
 #include "io/run_files.h"
 #include "run/driver.h"
 #include "scene/build.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "sim/simulation.h"
 
 namespace {

@@ -7,7 +7,7 @@
 
 #include "fuzz_support.h"
 #include "scene/build.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "scene/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

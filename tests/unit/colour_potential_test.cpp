@@ -12,6 +12,7 @@
 #include "material/body_model.h"
 #include "neighbor/cell_list.h"
 #include "physics/contact.h"
+#include "scene/laws.h"
 #include "scene/scene.h"
 
 using namespace csph;
@@ -135,7 +136,7 @@ TEST_CASE("colour potential: the forces are the exact gradient of the contact's 
   for (Geometry g : {Geometry::axisymmetric, Geometry::plane_strain}) {
     const bool axi = g == Geometry::axisymmetric;
     Pair p = make_bodies(g, axi ? 11u : 12u);
-    Contact c(p.scene, p.models);
+    Contact c(contact_setup(p.scene), p.models);
     const double h = p.scene.h, eps = 1e-7 * h;
     c.set_candidates(p.ps, p.cells, p.ps.x, 0.5 * h);
     const State s0 = evaluate(p, c);
@@ -181,7 +182,7 @@ TEST_CASE("colour potential: the energy is continuous where a neighbour crosses 
   for (Geometry g : {Geometry::axisymmetric, Geometry::plane_strain}) {
     const bool axi = g == Geometry::axisymmetric;
     Pair p = make_bodies(g, axi ? 21u : 22u);
-    Contact c(p.scene, p.models);
+    Contact c(contact_setup(p.scene), p.models);
     const double h = p.scene.h, cut = (axi ? 3.0 : 2.0) * h;  // the colour kernel's support
     c.set_candidates(p.ps, p.cells, p.ps.x, 0.5 * h);
     State s0 = evaluate(p, c);
@@ -222,7 +223,11 @@ TEST_CASE("colour potential: the energy is continuous where a neighbour crosses 
          << scale << " J, U = " << s0.U << " J); U(x+ε) − U(x−ε) at ε = 1e-3, 1e-5, 1e-7 h: " << jump[0] << ", " << jump[1]
          << ", " << jump[2] << " J; −2ε F_j·n at 1e-7 h: " << -2e-7 * h * fn << " J");
     const double floor = 1e-13 * s0.U;  // round-off of U
-    CHECK(std::abs(jump[1]) <= 1e-2 * std::abs(jump[0]) + floor);  // → 0 with ε, at least linearly
+    // → 0 with ε: a U continuous at the cut-off has U(x+ε) − U(x−ε) ≈ 2ε ∂U/∂x, linear in ε, so
+    // the difference at 1e-5 h is 1e-2 of that at 1e-3 h (measured: 1e-2 to four digits, the
+    // smooth part's); a U that jumps at the cut-off keeps the jump (ratio 1). Bound: twice the
+    // linear rate.
+    CHECK(std::abs(jump[1]) <= 2e-2 * std::abs(jump[0]) + floor);
     CHECK(std::abs(jump[2]) <= 1e-9 * scale + floor);
     // and the force on j there is the energy's gradient too (units of the largest force).
     CHECK(std::abs(jump[2] / (2e-7 * h) + fn) <= 1e-5 * fmax);

@@ -15,6 +15,7 @@
 #include "material/body_model.h"
 #include "neighbor/cell_list.h"
 #include "physics/contact.h"
+#include "scene/laws.h"
 #include "scene/scene.h"
 
 using namespace csph;
@@ -101,7 +102,7 @@ struct Result {
 // One contact evaluation (Contact::compute, as Simulation drives it: candidates from the cell
 // list with a skin, the same-body list for the colour sums), from ps.dv zeroed.
 Result evaluate(Bodies& b) {
-  Contact c(b.scene, b.models);
+  Contact c(contact_setup(b.scene), b.models);
   const double skin = 0.25 * kH;
   CellList cells;
   cells.build(b.ps.x, 2.0 * kH + skin);
@@ -126,7 +127,7 @@ Result evaluate(Bodies& b) {
   return r;
 }
 
-double reach_of(Bodies& b) { return Contact(b.scene, b.models).reach(b.ps); }
+double reach_of(Bodies& b) { return Contact(contact_setup(b.scene), b.models).reach(b.ps); }
 
 const char* name(Geometry g) { return g == Geometry::axisymmetric ? "axisymmetric" : "plane strain"; }
 

@@ -1,7 +1,7 @@
 // The scene reader at unit level (issue 34, item 6): parse_scene (scene/scene.cpp) on a valid
 // minimal scene gives the values written and the documented defaults (docs/scene.md); a value of
 // the wrong type, an unknown key and a value out of range each throw a SceneError whose message
-// is "<file>: <key.path>: expected <what>, got <value>" (scene/json_reader.h), and the strict
+// is "<file>: <key.path>: expected <what>, got <value>" (io/json_reader.h), and the strict
 // JSON reader's pieces (bounds, integers, paths into arrays, the resolved document, the syntax
 // error's line and column, --set) do what json_reader.h says. tests/cli/cli_tests.cmake checks
 // through `csph run` that such scenes exit 2 with a message naming file and key (by substring);
@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "scene/scene.h"
 
 using namespace csph;

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "scene/build.h"
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 #include "scene/scene.h"
 
 using namespace csph;

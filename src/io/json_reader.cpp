@@ -1,5 +1,5 @@
 // Strict JSON reading for scene files (see json_reader.h).
-#include "scene/json_reader.h"
+#include "io/json_reader.h"
 
 #include <algorithm>
 #include <cmath>
