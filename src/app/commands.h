@@ -1,7 +1,7 @@
 // The csph command line, one file a subcommand: each add_*_command adds its subcommand and
 // options to the app and, when that subcommand is the one given, sets `action` to what it runs
-// (main.cpp parses, then runs the action and turns its errors into exit codes: docs/scene.md,
-// "Exit codes"). The renderer's subcommands are render/commands.h's.
+// (main.cpp parses, then runs the action and turns its errors into the exit codes docs/scene.md
+// lists). The renderer's subcommands are render/commands.h's.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -228,7 +228,7 @@ void check_curve(const Curve& c, bool bracket = false) {
   if (bracket) {  // the limit as the tests define theirs: between the highest stop and the lowest perforation
     CHECK(b.bracketed());
     CHECK_FALSE(b.overlap());
-    CHECK(b.highest_stopped >= 0.9 * kBorvikLimit);
+    CHECK(b.highest_stopped >= 0.9 * kBorvikLimit * (1.0 - 1e-12));  // the speeds pass through text
     CHECK(b.lowest_perforated <= 1.1 * kBorvikLimit * (1.0 + 1e-12));
   }
   const double ri_300 = kRechtIpsonA * std::sqrt(300.0 * 300.0 - kBorvikLimit * kBorvikLimit);
@@ -239,23 +239,22 @@ void check_curve(const Curve& c, bool bracket = false) {
 
 TEST_CASE("perforation: the ballistic limit and a residual velocity of the blunt projectile on 12 mm Weldox 460 E",
           "[long][perforation]") {
-  // The scene (normalized velocity gradient, the colour-potential contact) at h = 0.3 mm (60
-  // particles across the plate, 35,000 in all), six speeds to 300 µs (each perforating run ends
-  // 10 µs after its plug is out), two runs at once. The limit two ways, each within 10 %: the
-  // Recht–Ipson fit (a, p free) and the bracket, as Børvik et al. defined theirs (between the
-  // highest shot that stopped and the lowest that perforated): 200 m/s must stop and 1.1 × 184.5 =
-  // 202.95 m/s perforate. Measured (docs/perforation.md, "The contact that cannot make energy"):
-  // 200 m/s stops (rebounding at 6.6 m/s at 300 µs), 202.95 m/s cuts the plug out and follows it at 5.85
-  // m/s, 225–350 m/s perforate at 77.6, 125.5, 188.4 and 238.5 m/s. The fit: v_bl = 202.8 m/s
-  // (+9.9 %), a = 0.85, p = 1.97; the bracket 200–202.95 m/s: within both tolerances, but on their
-  // line. The outcome at 202.95 m/s flips with a few hundredths of a m/s (with the signed gap it
-  // fell the other way, test below), as the tests' own did near their limit (184.3 m/s
-  // perforated, 184.8 m/s did not), so a small change anywhere in the model can flip this test.
-  // The limit falls with finer particles (a local damage law; 189.5 m/s at h = 0.2 mm with the
-  // signed gap), so this is the figure at this resolution, not a converged one. The residual at
-  // 300 m/s is 8.4 % under Recht–Ipson's through the measured limit. Its run (2026-12-22): these
-  // figures, in 3,248 s with two runs at once (the cores shared for a while with other runs).
-  check_curve(study_curve({200.0, 1.1 * kBorvikLimit, 225.0, 250.0, 300.0, 350.0},
+  // The scene (normalized velocity gradient, the colour-potential contact, the Johnson–Cook rate
+  // measure the plastic strain rate) at h = 0.3 mm (60 particles across the plate, 35,000 in
+  // all), six speeds to 300 µs (each perforating run ends 10 µs after its plug is out), two runs
+  // at once. The limit two ways, each within 10 %: the Recht–Ipson fit (a, p free) and the
+  // bracket, as Børvik et al. defined theirs (between the highest shot that stopped and the
+  // lowest that perforated): 0.9 × 184.5 = 166.05 m/s must stop and 1.1 × 184.5 = 202.95 m/s
+  // perforate, the tolerance's two edges. Measured (2026-12-22, docs/perforation.md, "The rate
+  // measure"): 166.05 m/s stops; 202.95, 225, 250, 300 and 350 m/s perforate at 58.1, 113.4,
+  // 142.8, 197.3 and 248.0 m/s; the fit v_bl = 197.5 m/s (+7.0 %), a = 0.77, p = 2.70. (200 m/s,
+  // the speed this test took before, perforates at 38.4 m/s: the limit is between 166.05 and 200
+  // m/s; with the total strain rate it stopped and the fit was 202.8 m/s, +9.9 %.) The limit
+  // falls with finer particles (a local damage law), so this is the figure at this resolution,
+  // not a converged one. The residual at 300 m/s is 4.1 % under Recht–Ipson's through the
+  // measured limit. Its runs: 26 minutes for the six of the earlier speed set with two at once,
+  // 166.05 m/s on its own.
+  check_curve(study_curve({0.9 * kBorvikLimit, 1.1 * kBorvikLimit, 225.0, 250.0, 300.0, 350.0},
                           {"resolution.h=3e-4", "time.end_s=3e-4"}, "perforation_h03"),
               true);
 }
