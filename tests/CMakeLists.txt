@@ -40,11 +40,9 @@ add_test(NAME no_mayfail COMMAND ${CMAKE_COMMAND} "-DBINARIES=$<TARGET_FILE:csph
 set_tests_properties(no_mayfail PROPERTIES LABELS "case")  # not "unit": the sanitizer pass builds no case tests
 
 # The validation matrix at its quick size (docs/accuracy.md): every case under every preset
-# completes (exit 0, or 1 when some completed run fails its health: the presets' known gaps,
-# docs/known_gaps.md, shown in the table) and the table is written; the errors are the full
-# size's business.
-add_test(NAME validate_quick COMMAND sh -c "rm -rf \"$1\"; \"$0\" validate --quick --quiet --matrix \"$2\" --out \"$1\"; rc=$?; [ $rc -le 1 ] && [ -s \"$1/validation.md\" ] && grep -q 'Recommended default' \"$1/validation.md\""
-         $<TARGET_FILE:csph> ${CMAKE_CURRENT_BINARY_DIR}/validate_quick ${PROJECT_SOURCE_DIR}/configs/validation/matrix.json)
+# completes, and the default preset is healthy in every case (tests/validate_quick.sh).
+add_test(NAME validate_quick COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/validate_quick.sh $<TARGET_FILE:csph>
+         ${CMAKE_CURRENT_BINARY_DIR}/validate_quick ${PROJECT_SOURCE_DIR}/configs/validation/matrix.json)
 set_tests_properties(validate_quick PROPERTIES LABELS "case" TIMEOUT 1800)
 
 # A user's own impact through csph study (tests/cli/user_scene.cmake): warned of its input, D ≤ 1,
