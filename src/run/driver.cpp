@@ -93,21 +93,16 @@ class History {
           const std::vector<Vec2>& x0, long resume_step)
       : sim_(sim), probes_(probes), x0_(x0) {
     const auto& mods = sim.modules();
-    plastic_ = std::find(mods.begin(), mods.end(), "plasticity_von_mises") != mods.end();
-    damage_ = std::find(mods.begin(), mods.end(), "fracture_johnson_cook") != mods.end();
-    fracture_ = damage_ || std::find(mods.begin(), mods.end(), "fracture_pmin") != mods.end();
-    thermal_ = std::find(mods.begin(), mods.end(), "temperature_plastic_heating") != mods.end();
-    walls_ = std::any_of(sim.scene().walls.begin(), sim.scene().walls.end(),
-                         [](const WallDesc& w) { return w.method != "mirror"; });
-    grips_ = sim.held_particles() > 0;
-    HistoryModules m;
+    const auto has = [&](const char* name) { return std::find(mods.begin(), mods.end(), name) != mods.end(); };
+    HistoryModules& m = modules_;
     m.contact = sim.contact() != nullptr;
-    m.walls = walls_;
-    m.grips = grips_;
-    m.plastic = plastic_;
-    m.fracture = fracture_;
-    m.damage = damage_;
-    m.thermal = thermal_;
+    m.walls = std::any_of(sim.scene().walls.begin(), sim.scene().walls.end(),
+                          [](const WallDesc& w) { return w.method != "mirror"; });
+    m.grips = sim.held_particles() > 0;
+    m.plastic = has("plasticity_von_mises");
+    m.damage = has("fracture_johnson_cook");
+    m.fracture = m.damage || has("fracture_pmin");
+    m.thermal = has("temperature_plastic_heating");
     const std::vector<std::string> columns = history_columns(sim.scene(), m);
     columns_ = columns.size();
     std::ostringstream h;
@@ -151,15 +146,15 @@ class History {
         << sim_.contact()->active_pairs() << "," << fmt17(sim_.contact()->max_overlap_m()) << ","
         << fmt17(sim_.contact()->max_overlap_spacings()) << "," << fmt17(en.contact_work) << ","
         << fmt17(en.contact_created());
-    if (walls_) r << "," << fmt17(en.wall);
-    if (grips_) r << "," << fmt17(en.grip);
-    if (plastic_)
+    if (modules_.walls) r << "," << fmt17(en.wall);
+    if (modules_.grips) r << "," << fmt17(en.grip);
+    if (modules_.plastic)
       r << "," << fmt17(en.plastic) << ","
         << fmt17(*std::max_element(ps.plastic_strain.begin(), ps.plastic_strain.end()));
     const Simulation::Escapees esc = sim_.escapees();
-    if (fracture_) r << "," << std::count(ps.failed.begin(), ps.failed.end(), 1) << "," << esc.debris;
-    if (damage_) r << "," << fmt17(*std::max_element(ps.damage.begin(), ps.damage.end()));
-    if (thermal_) r << "," << fmt17(*std::max_element(ps.temperature.begin(), ps.temperature.end()));
+    if (modules_.fracture) r << "," << std::count(ps.failed.begin(), ps.failed.end(), 1) << "," << esc.debris;
+    if (modules_.damage) r << "," << fmt17(*std::max_element(ps.damage.begin(), ps.damage.end()));
+    if (modules_.thermal) r << "," << fmt17(*std::max_element(ps.temperature.begin(), ps.temperature.end()));
     r << "," << esc.total;
     // Each body's extent: axial length (highest − lowest particle plus one spacing, so a
     // lattice body at t = 0 reads its nominal length) and largest radius (|r|/|x| plus half a
@@ -187,7 +182,7 @@ class History {
   const Simulation& sim_;
   std::vector<int> probes_;
   std::vector<Vec2> x0_;
-  bool plastic_ = false, fracture_ = false, damage_ = false, thermal_ = false, walls_ = false, grips_ = false;
+  HistoryModules modules_;  // which optional column groups this run writes
   std::size_t columns_ = 0;  // the header's (scene/history_columns.h)
   std::ofstream out_;
 };
